@@ -69,6 +69,7 @@ enum class BoundsStatus : unsigned {
   velocity_capped = 1u << 0,          // the high-speed cap (a) lowered R+
   acceleration_infeasible = 1u << 1,  // (b) was applied to S
   jerk_infeasible = 1u << 2,          // (b) was applied to U
+  recovering = 1u << 3,               // set by the TSS: a limit change left the motion outside its bounds
 };
 
 constexpr BoundsStatus operator|(BoundsStatus x, BoundsStatus y) {

@@ -12,9 +12,17 @@ struct BoundsOptions {
   double jerk_reserve = 0;          // w: u''' in [-w, w] kept admissible by the cap [u/s^3]
 };
 
+// reactive: bounds at the estimated state, look-ahead on the path (trajectory_scaling_system.hpp);
+// profile: bounds at the commanded state from tables made once per path, R+ from a backward
+// reachability profile (profile_scaling_system.hpp).
+enum class ScalingMethod { reactive, profile };
+
 struct ScalingSettings {
+  ScalingMethod method = ScalingMethod::reactive;
   BoundsOptions bounds;
-  int look_ahead_points = 8;  // path samples within the braking distance checked for velocity
+  int look_ahead_points = 8;      // speed-profile samples within the distance the filter needs to start braking
+  int profile_intervals = 1000;   // grid of the path tables and the speed profile (speed_profile.hpp)
+  double profile_margin = 0.05;   // fraction of acceleration and torque limits the profile holds back
 };
 
 }  // namespace tss::scaling

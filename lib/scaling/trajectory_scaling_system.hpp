@@ -26,13 +26,11 @@
 #include "scaling/bounds_estimator.hpp"
 #include "scaling/dynamics_model.hpp"
 #include "scaling/joint_limits.hpp"
+#include "scaling/limit_schedule.hpp"
 #include "scaling/scaling_settings.hpp"
 #include "scaling/torque_model.hpp"
 
 namespace tss::scaling {
-
-// The joint limits in force at time t [s]; must stay valid while the TSS lives.
-using LimitSchedule = std::function<const JointLimits&(double t)>;
 
 class TrajectoryScalingSystem final : public path::ParameterSource {
  public:

@@ -51,7 +51,7 @@ struct ManipulatorScenario {
   std::vector<LimitChange> limit_changes;
   Eigen::VectorXd initial;               // initial joint positions [rad], at rest
   bool scaling = false;                  // true: the TSS scales the time law
-  scaling::ScalingSettings scaling_settings{{100, 1000, 1e5, 1, 10}, 8};
+  scaling::ScalingSettings scaling_settings{scaling::ScalingMethod::reactive, {100, 1000, 1e5, 1, 10}, 8};
 
   Eigen::Index dof() const { return initial.size(); }
   const JointLimits& limits_at(double t) const;

@@ -36,8 +36,8 @@ struct ManipulatorSummary {
   std::vector<double> max_tracking_error;   // per joint, max |q_d - q| [rad]
   std::vector<long> saturated_samples;      // per joint, samples with tau at an actuator limit
   // Samples in which the TSS reported each flag, in bit order of scaling::BoundsStatus:
-  // velocity_capped, acceleration_infeasible, jerk_infeasible (all 0 without scaling).
-  std::array<long, 3> status_samples{};
+  // velocity_capped, acceleration_infeasible, jerk_infeasible, recovering (all 0 without scaling).
+  std::array<long, 4> status_samples{};
   double real_time_factor = 0;              // simulated time / wall-clock time of the run
   double mean_step_seconds = 0, max_step_seconds = 0;        // one control period, with physics
   double mean_control_seconds = 0, max_control_seconds = 0;  // sensor, Kalman, source, IDC only

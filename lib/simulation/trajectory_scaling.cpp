@@ -4,7 +4,9 @@
 
 #include "control/controller_dynamics.hpp"
 #include "io/input_error.hpp"
+#include "scaling/profile_scaling_system.hpp"
 #include "scaling/trajectory_scaling_system.hpp"
+#include "simulation/feedback_share.hpp"
 
 namespace tss::simulation {
 
@@ -45,6 +47,15 @@ std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::M
     }
     return *in_force;
   };
+  if (s.scaling_settings.method == scaling::ScalingMethod::profile) {
+    // The feedback's share at rest, with a fifth more for the longer run (its largest value over
+    // 2000 samples is about 3.5 standard deviations).
+    const FeedbackShare share = measure_feedback_share(s);
+    scaling::FeedbackReserve reserve{1.2 * share.torque, 1.2 * share.torque_rate};
+    control::ControllerDynamics dynamics(*s.model, s.controller);
+    return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, limits_at, std::move(reserve),
+                                                           s.header.sample_time, s.scaling_settings);
+  }
   const Eigen::Index n = s.dof();
   return std::make_unique<scaling::TrajectoryScalingSystem>(
       s.path, std::make_unique<control::ControllerDynamics>(*s.model, s.controller),

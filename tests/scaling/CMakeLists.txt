@@ -2,7 +2,8 @@ add_executable(tss_scaling_tests
   joint_limits_test.cpp
   speed_cap_test.cpp
   torque_model_test.cpp
-  bounds_estimator_test.cpp)
+  bounds_estimator_test.cpp
+  path_dynamics_test.cpp)
 target_link_libraries(tss_scaling_tests PRIVATE tss_scaling GTest::gtest_main)
 gtest_discover_tests(tss_scaling_tests)
 

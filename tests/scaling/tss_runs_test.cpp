@@ -139,6 +139,59 @@ INSTANTIATE_TEST_SUITE_P(BothArms, ScalingPair,
                                            "planar2-recovery", "puma560-torque", "puma560-jerk",
                                            "puma560-limit-change", "puma560-cyclic", "puma560-recovery"));
 
+// The profile method (scaling_options.method: profile) on the same pairs: kinematic limits on
+// every sample within 2e-6 of the limit (1.2e-6 measured, after a limit drop), u monotone and
+// never more than 0.1 u ahead of u_d (0.069 measured on puma560-recovery), and no creep: once u
+// is within 1e-3 of u_f with 0.5 s of the run left, it ends exactly at u_f. Torque, the bounds'
+// containment (2.11) and the jerk's sign changes are printed as measured (see README).
+TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
+  const std::filesystem::path dir = TSS_SOURCE_DIR "/scenarios/manipulator";
+  auto s = load(dir / (GetParam() + "-scaled.yaml"));
+  s.scaling_settings.method = ScalingMethod::profile;
+  const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
+  const io::Trace& t = run.trace;
+  const Excess kinematic = judge(s, t, 2e-6, 1e9, 1e9);
+  EXPECT_LE(kinematic.worst, 0) << kinematic.where;
+  const Excess raw = judge(s, t, 0, 0, 0);
+  const std::size_t u = t.column_index("u"), u_d = t.column_index("u_d"), du = t.column_index("du");
+  const std::size_t du_max = t.column_index("du_max"), ddu = t.column_index("ddu");
+  const std::size_t ddu_min = t.column_index("ddu_min"), ddu_max = t.column_index("ddu_max");
+  const std::size_t jerk = t.column_index("dddu");
+  double lead = 0, outside = 0;
+  long backward = 0, outside_samples = 0, flips = 0, moving = 0;
+  int last_sign = 0;
+  for (std::size_t k = 0; k < t.row_count(); ++k) {
+    lead = std::max(lead, t.at(k, u) - t.at(k, u_d));
+    if (k > 0 && t.at(k, u) < t.at(k - 1, u)) ++backward;
+    const double over = std::max({t.at(k, du) - t.at(k, du_max), t.at(k, ddu) - t.at(k, ddu_max),
+                                  t.at(k, ddu_min) - t.at(k, ddu)});
+    if (over > 1e-9) ++outside_samples;
+    outside = std::max(outside, over);
+    const int sign = (t.at(k, jerk) > 1e-9) - (t.at(k, jerk) < -1e-9);
+    if (sign != 0 && last_sign != 0 && sign != last_sign) ++flips;
+    if (sign != 0) last_sign = sign;
+    if (t.at(k, du) > 1e-9) ++moving;
+  }
+  EXPECT_EQ(backward, 0);
+  EXPECT_LE(lead, 0.1);
+  const std::size_t last = t.row_count() - 1;
+  const double end_gap = s.path->length() - t.at(last, u);
+  for (std::size_t k = 0; k < t.row_count(); ++k) {
+    if (t.at(k, u) >= (1 - 1e-3) * s.path->length()) {
+      if (t.at(k, 0) + 0.5 <= s.header.duration) {
+        EXPECT_LE(std::abs(end_gap), 1e-9 * s.path->length()) << "u came near u_f at t = " << t.at(k, 0);
+      }
+      break;
+    }
+  }
+  std::printf("%s, profile method: limit excess %.3g (%s); u ahead of u_d %.3g; state outside the handed "
+              "bounds in %ld samples (by up to %.3g); jerk sign changes %.1f per second of motion; u_f - u at the "
+              "end %.3g\n",
+              GetParam().c_str(), raw.worst, raw.where.c_str(), lead, outside_samples, outside,
+              static_cast<double>(flips) / std::max(1e-9, static_cast<double>(moving) * s.header.sample_time),
+              end_gap);
+}
+
 // The high-speed feasibility problem (thesis §2.4) happens on the PUMA's torque case: at speed
 // the u'' interval stops containing 0, the estimator flags it and hands on a valid interval.
 TEST(Scaling, HighSpeedInfeasibilityShowsAndIsHandled) {

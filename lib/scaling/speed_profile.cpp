@@ -1,0 +1,125 @@
+#include "scaling/speed_profile.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+namespace tss::scaling {
+
+namespace {
+
+// One joint's constraints at a node: lo <= k_acc u'' + m_acc x <= hi for the acceleration, and
+// lo <= a u'' + b x + d sqrt(x) + c <= hi for the torque.
+struct JointRow {
+  double df, ddf, acc_lo, acc_hi;
+  double a, b, d, c, tau_lo, tau_hi;
+};
+
+// Narrows [lo, hi] by a fraction of its larger magnitude on each side.
+void narrow(double lo, double hi, double margin, double& out_lo, double& out_hi) {
+  const double m = margin * std::max(std::abs(lo), std::abs(hi));
+  out_lo = lo + m;
+  out_hi = hi - m;
+}
+
+// Tightens [L, H] on u'' by lo <= k u'' + offset <= hi.
+void intersect(double k, double offset, double lo, double hi, double& L, double& H) {
+  if (k > 0) {
+    L = std::max(L, (lo - offset) / k);
+    H = std::min(H, (hi - offset) / k);
+  } else if (k < 0) {
+    L = std::max(L, (hi - offset) / k);
+    H = std::min(H, (lo - offset) / k);
+  } else if (offset < lo || offset > hi) {
+    L = std::numeric_limits<double>::infinity();
+  }
+}
+
+}  // namespace
+
+void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& table, const JointLimits& limits,
+                           const std::vector<double>& speed_ceiling, const ProfileOptions& options) {
+  const Eigen::Index n = table.dof();
+  const int last = table.intervals();
+  const double h = table.spacing();
+  spacing_ = h;
+  xbar_.assign(static_cast<std::size_t>(last) + 1, 0.0);
+  infeasible_nodes_ = 0;
+  std::vector<JointRow> rows(static_cast<std::size_t>(n));
+  path::PathPoint p(n);
+  PathTorque t(n);
+
+  for (int i = last - 1; i >= 0; --i) {
+    path.evaluate(table.node(i), p);
+    table.at_node(i, t);
+    const double ceiling = std::min(options.max_speed, speed_ceiling[static_cast<std::size_t>(i)]);
+    double x_top = ceiling * ceiling;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      JointRow& r = rows[static_cast<std::size_t>(j)];
+      r = {p.df[j], p.ddf[j], 0, 0, t.a[j], t.b[j], t.d[j], t.c[j], 0, 0};
+      narrow(limits.acceleration_min[j], limits.acceleration_max[j], options.margin, r.acc_lo, r.acc_hi);
+      narrow(limits.torque_min[j], limits.torque_max[j], options.margin, r.tau_lo, r.tau_hi);
+      const double v = p.df[j] > 0 ? limits.velocity_max[j] : limits.velocity_min[j];
+      if (p.df[j] != 0) x_top = std::min(x_top, (v / p.df[j]) * (v / p.df[j]));
+    }
+    const double next = xbar_[static_cast<std::size_t>(i) + 1];
+    const auto feasible = [&](double x) {
+      double L = std::max(-options.max_acceleration, -x / (2 * h));
+      double H = std::min(options.max_acceleration, (next - x) / (2 * h));
+      const double speed = std::sqrt(x);
+      for (const JointRow& r : rows) {
+        intersect(r.df, r.ddf * x, r.acc_lo, r.acc_hi, L, H);
+        intersect(r.a, r.b * x + r.d * speed + r.c, r.tau_lo, r.tau_hi, L, H);
+      }
+      return L <= H;
+    };
+    double x = 0;
+    if (feasible(x_top)) {
+      x = x_top;
+    } else if (!feasible(0)) {
+      ++infeasible_nodes_;
+    } else {
+      double lo = 0, hi = x_top;
+      while (hi - lo > 1e-12 * hi) {
+        const double mid = 0.5 * (lo + hi);
+        (feasible(mid) ? lo : hi) = mid;
+      }
+      x = lo;
+    }
+    xbar_[static_cast<std::size_t>(i)] = x;
+  }
+  minima_.assign(1, xbar_);
+  for (std::size_t width = 2; width <= xbar_.size(); width *= 2) {
+    const std::vector<double>& half = minima_.back();
+    std::vector<double> level(xbar_.size() - width + 1);
+    for (std::size_t i = 0; i < level.size(); ++i) level[i] = std::min(half[i], half[i + width / 2]);
+    minima_.push_back(std::move(level));
+  }
+}
+
+double SpeedProfile::min_speed(double u0, double u1) const {
+  // The interpolation is linear between nodes, so its minimum is at an end or a node inside.
+  double x = std::min(max_speed(u0), max_speed(u1));
+  const auto last = static_cast<double>(xbar_.size() - 1);
+  const double first_node = std::ceil(std::max(0.0, u0 / spacing_)), last_node = std::floor(std::min(last, u1 / spacing_));
+  if (first_node <= last_node) {
+    const auto i = static_cast<std::size_t>(first_node), j = static_cast<std::size_t>(last_node);
+    const auto k = static_cast<std::size_t>(std::bit_width(j - i + 1) - 1);
+    x = std::min(x, std::sqrt(std::min(minima_[k][i], minima_[k][j + 1 - (std::size_t{1} << k)])));
+  }
+  return x;
+}
+
+double SpeedProfile::max_speed(double u) const {
+  if (xbar_.size() < 2) return 0;
+  const double s = u / spacing_;
+  const auto last = static_cast<double>(xbar_.size() - 1);
+  if (!(s < last)) return 0;
+  const double clamped = std::max(s, 0.0);
+  const auto i = static_cast<std::size_t>(clamped);
+  const double w = clamped - static_cast<double>(i);
+  return std::sqrt((1 - w) * xbar_[i] + w * xbar_[i + 1]);
+}
+
+}  // namespace tss::scaling

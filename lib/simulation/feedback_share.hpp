@@ -1,0 +1,24 @@
+#pragma once
+// The share of the torque limits that the controller's feedback takes on its own
+// (docs/tss.md#feedback-reserve): the arm held at rest at the scenario's initial configuration,
+// the scenario's sensor noise through its Kalman filters and the IDC's K_P, K_D. The TSS holds it
+// back from the torque and torque-rate limits, so its bounds need not follow the noise.
+//
+// Measured, not modelled: the sensor (with a seed of its own, so the run's noise sequence is
+// untouched) and the estimator run for `samples` periods; per joint, the largest |tau - tau_0|
+// and |(tau_k - tau_{k-1}) / T|, tau_0 the holding torque without noise.
+
+#include <Eigen/Core>
+
+#include "scenario/manipulator_scenario.hpp"
+
+namespace tss::simulation {
+
+struct FeedbackShare {
+  Eigen::VectorXd torque;       // [N m]
+  Eigen::VectorXd torque_rate;  // [N m/s]
+};
+
+FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& scenario, int samples = 2000);
+
+}  // namespace tss::simulation
