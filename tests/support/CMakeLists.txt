@@ -12,13 +12,14 @@ add_executable(tss_test_oracle_tests test_oracle.cpp)
 target_link_libraries(tss_test_oracle_tests PRIVATE tss_test_oracle GTest::gtest_main)
 gtest_discover_tests(tss_test_oracle_tests)
 
-# A reference for the Trajectory Scaling System: time-optimal path parameterisation (TOPP-RA).
-# Include as "support/toppra.hpp".
-add_library(tss_test_topp STATIC toppra.cpp)
+# References for the Trajectory Scaling System: time-optimal path parameterisation (TOPP-RA) and
+# the fastest uniform slow-down of a time law. Include as "support/toppra.hpp" and
+# "support/uniform_slowdown.hpp".
+add_library(tss_test_topp STATIC toppra.cpp uniform_slowdown.cpp)
 target_include_directories(tss_test_topp PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/lib)
 target_link_libraries(tss_test_topp PUBLIC tss_simulation tss_scenario tss_path tss_scaling Eigen3::Eigen)
 
-add_executable(tss_test_topp_tests toppra_test.cpp)
+add_executable(tss_test_topp_tests toppra_test.cpp uniform_slowdown_test.cpp)
 target_link_libraries(tss_test_topp_tests PRIVATE tss_test_topp tss_control GTest::gtest_main)
 target_compile_definitions(tss_test_topp_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tss_test_topp_tests PROPERTIES TIMEOUT 300)
