@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "control/inverse_dynamics_controller.hpp"
 #include "control/mujoco_ptr.hpp"
 #include "scenario_files.hpp"
 
@@ -205,9 +206,140 @@ TEST(Models, Puma560GravityAtZeroPoseIsOnTheShoulderAndElbow) {
   EXPECT_GT(std::abs(h[2]), 0.1);
 }
 
+// The LBR iiwa 7 as models/iiwa7.xml cites it, rebuilt here from the zero-pose table, not from
+// the MJCF: link i's frame at height h_i on the base z axis with Drake's rpy, joint i turning
+// about that frame's z axis; centre of mass and principal inertia in the link frame; the
+// datasheet heights 0.340 and 1.140 m for links 2 and 6.
+struct ZeroPoseLink {
+  double height;
+  Eigen::Vector3d rpy;  // extrinsic x-y-z (SDF): R = Rz(yaw) Ry(pitch) Rx(roll)
+  double mass;
+  Eigen::Vector3d com, inertia;
+  double armature;
+};
+
+std::vector<ZeroPoseLink> iiwa7() {
+  return {
+      {0.1575, {0, 0, 0}, 2.7025, {0, -0.0347, 0.113}, {0.0171, 0.0163, 0.006}, 0.1},
+      {0.340, {pi / 2, 0, pi}, 2.7258, {0, 0.0668, 0.0344}, {0.017, 0.0162, 0.0061}, 0.1},
+      {0.5245, {0, 0, 0}, 3.175, {0, 0.0296, 0.1265}, {0.025, 0.0238, 0.0076}, 0.1},
+      {0.74, {pi / 2, 0, 0}, 2.73, {0, 0.067, 0.034}, {0.017, 0.0162, 0.0061}, 0.1},
+      {0.924, {0, 0, pi}, 1.69, {0.0001, 0.021, 0.076}, {0.01, 0.0087, 0.00449}, 0.03},
+      {1.140, {pi / 2, 0, pi}, 1.8, {0, 0.0026, 0.0005}, {0.0051, 0.0049, 0.0035}, 0.03},
+      {1.22, {0, 0, 0}, 0.4, {0, 0, 0.0294}, {0.0004, 0.0004, 0.0005}, 0.03},
+  };
+}
+
+Eigen::Matrix3d rpy_rotation(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+// M(q) and gravity torque of a zero-pose chain, by the same Jacobian formulation as dh_dynamics.
+void zero_pose_dynamics(const std::vector<ZeroPoseLink>& links, const Eigen::VectorXd& q, Eigen::MatrixXd& M,
+                        Eigen::VectorXd& g) {
+  const auto n = static_cast<Eigen::Index>(links.size());
+  std::vector<Eigen::Isometry3d> frames(links.size());  // link frames at q
+  Eigen::Isometry3d parent_zero = Eigen::Isometry3d::Identity(), parent = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    Eigen::Isometry3d zero = Eigen::Isometry3d::Identity();
+    zero.linear() = rpy_rotation(links[i].rpy);
+    zero.translation() = Eigen::Vector3d(0, 0, links[i].height);
+    frames[i] = parent * (parent_zero.inverse() * zero) * Eigen::AngleAxisd(q[static_cast<Eigen::Index>(i)], Eigen::Vector3d::UnitZ());
+    parent_zero = zero;
+    parent = frames[i];
+  }
+  M = Eigen::MatrixXd::Zero(n, n);
+  g = Eigen::VectorXd::Zero(n);
+  const Eigen::Vector3d g0(0, 0, -9.81);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const ZeroPoseLink& link = links[static_cast<std::size_t>(i)];
+    const Eigen::Isometry3d& T = frames[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d p = T * link.com;
+    Eigen::MatrixXd Jv = Eigen::MatrixXd::Zero(3, n), Jw = Eigen::MatrixXd::Zero(3, n);
+    for (Eigen::Index j = 0; j <= i; ++j) {
+      const Eigen::Isometry3d& F = frames[static_cast<std::size_t>(j)];
+      const Eigen::Vector3d z = F.linear().col(2), o = F.translation();
+      Jv.col(j) = z.cross(p - o);
+      Jw.col(j) = z;
+    }
+    const Eigen::Matrix3d I = T.linear() * link.inertia.asDiagonal() * T.linear().transpose();
+    M += link.mass * Jv.transpose() * Jv + Jw.transpose() * I * Jw;
+    g -= link.mass * Jv.transpose() * g0;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) M(i, i) += links[static_cast<std::size_t>(i)].armature;
+}
+
+TEST(Models, Iiwa7LoadsAndHasTheControllerLayout) {
+  const control::ModelPtr model = control::load_model(testing::model_path("iiwa7"));
+  ASSERT_EQ(model->nv, 7);
+  EXPECT_NO_THROW(control::check_model_layout(*model));
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(model->jnt_type[i], mjJNT_HINGE);
+}
+
+// 2.7025 + 2.7258 + 3.175 + 2.73 + 1.69 + 1.8 + 0.4 kg, Drake's iiwa7 links 1 to 7.
+TEST(Models, Iiwa7TotalMassIsTheCitedSum) {
+  const control::ModelPtr model = control::load_model(testing::model_path("iiwa7"));
+  EXPECT_NEAR(mj_getTotalmass(model.get()), 15.2233, 1e-12);
+}
+
+// Arm horizontal, q = (0, pi/2, 0, ...): joint 2 holds every link from 2 on, each at the lever
+// its centre of mass had above joint 2 (0.340 m) with the arm straight up, read off the cited
+// table: 0.0668; 0.1845 + 0.1265; 0.400 + 0.067; 0.584 + 0.076; 0.800 + 0.0026; 0.880 + 0.0294.
+// Joint 4 (axis -y, 0.400 m further) likewise holds links 4 to 7. Joint 1 is vertical: none.
+TEST(Models, Iiwa7GravityWithTheArmHorizontalMatchesAHandComputation) {
+  const control::ModelPtr model = control::load_model(testing::model_path("iiwa7"));
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  q[1] = pi / 2;
+  Eigen::MatrixXd M;
+  Eigen::VectorXd h;
+  mujoco_dynamics(*model, q, Eigen::VectorXd::Zero(7), M, h);
+  const double g = 9.81;
+  const double joint2 = -g * (2.7258 * 0.0668 + 3.175 * 0.311 + 2.73 * 0.467 + 1.69 * 0.66 + 1.8 * 0.8026 + 0.4 * 0.9094);
+  const double joint4 = g * (2.73 * 0.067 + 1.69 * 0.26 + 1.8 * 0.4026 + 0.4 * 0.5094);
+  EXPECT_NEAR(h[0], 0, 1e-12);
+  EXPECT_NEAR(h[1], joint2, 1e-9 * std::abs(joint2));  // -52.66 N m, 30 % of the 176 N m limit
+  EXPECT_NEAR(h[3], joint4, 1e-9 * std::abs(joint4));  // 15.21 N m
+  EXPECT_LT(std::abs(h[1]), 176);
+}
+
+TEST(Models, Iiwa7MatchesItsCitedTable) {
+  const control::ModelPtr model = control::load_model(testing::model_path("iiwa7"));
+  for (const Eigen::VectorXd& q : poses(7, {{0, 0, 0, 0, 0, 0, 0}, {0, pi / 2, 0, 0, 0, 0, 0},
+                                            {0.3, -0.8, 1.2, 1.4, -0.6, 1.0, 0.5}})) {
+    Eigen::MatrixXd M_ref, M;
+    Eigen::VectorXd g_ref, h;
+    zero_pose_dynamics(iiwa7(), q, M_ref, g_ref);
+    mujoco_dynamics(*model, q, Eigen::VectorXd::Zero(7), M, h);
+    EXPECT_LT((M - M_ref).cwiseAbs().maxCoeff(), 1e-9 * (1 + M_ref.cwiseAbs().maxCoeff()))
+        << "M at q = " << q.transpose() << "\nMuJoCo\n" << M << "\ntable\n" << M_ref;
+    EXPECT_LT((h - g_ref).cwiseAbs().maxCoeff(), 1e-9 * (1 + g_ref.cwiseAbs().maxCoeff()))
+        << "gravity at q = " << q.transpose() << "\nMuJoCo " << h.transpose() << "\ntable  " << g_ref.transpose();
+  }
+}
+
+TEST(Models, Iiwa7MassMatrixIsSymmetricPositiveDefinite) {
+  const control::ModelPtr model = control::load_model(testing::model_path("iiwa7"));
+  std::mt19937_64 rng(2017);
+  std::vector<std::uniform_real_distribution<double>> joint;
+  for (int i = 0; i < 7; ++i) joint.emplace_back(model->jnt_range[2 * i], model->jnt_range[2 * i + 1]);
+  for (int k = 0; k < 200; ++k) {
+    Eigen::VectorXd q(7);
+    for (int i = 0; i < 7; ++i) q[i] = joint[static_cast<std::size_t>(i)](rng);
+    Eigen::MatrixXd M;
+    Eigen::VectorXd h;
+    mujoco_dynamics(*model, q, Eigen::VectorXd::Zero(7), M, h);
+    EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff()) << q.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M);
+    EXPECT_GE(eig.eigenvalues().minCoeff(), 0.03 - 1e-9) << q.transpose();  // >= the smallest armature
+  }
+}
+
 TEST(Models, ActuatorsAreTorqueMotorsWithTheStatedLimits) {
   for (const auto& [name, limits] : std::vector<std::pair<std::string, std::vector<double>>>{
-           {"planar2", {60, 25}}, {"puma560", {100, 180, 90, 25, 20, 20}}}) {
+           {"planar2", {60, 25}}, {"puma560", {100, 180, 90, 25, 20, 20}},
+           {"iiwa7", {176, 176, 110, 110, 110, 40, 40}}}) {
     const control::ModelPtr m = control::load_model(testing::model_path(name));
     ASSERT_EQ(m->nu, static_cast<int>(limits.size()));
     for (int i = 0; i < m->nu; ++i) {
