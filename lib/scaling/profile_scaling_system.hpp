@@ -1,6 +1,6 @@
 #pragma once
-// The Trajectory Scaling System (thesis Fig. 2.1; docs/tss.md): between the time law u_d(t) and
-// the path f(u). Its bounds follow the commanded motion u, u', u'' (noise-free), never the
+// The profile method of the Trajectory Scaling System (thesis Fig. 2.1; docs/tss.md): between
+// the time law u_d(t) and the path f(u). Its bounds follow the commanded motion u, u', u'' (noise-free), never the
 // estimates, so they do not pick up sensor noise.
 //
 // Once per path (and again when the limits change): the controller's model along the path
@@ -11,9 +11,10 @@
 //      feedback K_P e + K_D e' is not modelled: it takes its share of the limit), become the
 //      intervals R, S, U of u', u'', u''' at that state (bounds_estimator.hpp, with the torque
 //      from the table);
-//   2. R+ is lowered to the speed profile over the distance the filter needs to swing u'' onto a
-//      braking value, and to a closing speed that keeps u behind u_d; S+ to its value where a
-//      positive u'' would be back at zero (the speed still rises meanwhile);
+//   2. R+: the largest speed from which a jerk-limited brake stays under the speed profile and
+//      the closing speed that keeps u behind u_d, held while the full S-, U- can still brake from
+//      it (the filter keeps constant bounds exactly, moving ones poorly); S+ also at the speed
+//      where a positive u'' would be back at zero (the speed still rises meanwhile);
 //   3. one-step anticipation: the filter's step is tried on a copy; if the state it leads to lies
 //      outside the intervals of that state, R+ and S are narrowed to them (never past the
 //      current state) and the step is tried again, at most twice;

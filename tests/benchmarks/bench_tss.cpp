@@ -14,10 +14,11 @@
 
 namespace {
 
-void tss_period(benchmark::State& state, const char* scenario_name) {
+void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling::ScalingMethod method) {
   const std::filesystem::path file =
       std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (std::string(scenario_name) + ".yaml");
-  const auto s = tss::scenario::read_manipulator_scenario(tss::scenario::load_yaml_file(file), file);
+  auto s = tss::scenario::read_manipulator_scenario(tss::scenario::load_yaml_file(file), file);
+  s.scaling_settings.method = method;
   const double T = s.header.sample_time;
   const long samples = s.header.sample_count();
   // Inputs precomputed for the whole run, so the loop times the TSS alone.
@@ -39,14 +40,24 @@ void tss_period(benchmark::State& state, const char* scenario_name) {
         tss->next({static_cast<double>(k) * T, desired[j], motion[j].q, motion[j].dq, motion[j].ddq, torque}));
     if (++k == samples) {
       k = 0;
+      state.PauseTiming();  // construction (tables, profile, feedback share) is start-up work
       tss = tss::simulation::make_trajectory_scaling(s);
+      state.ResumeTiming();
     }
   }
   state.SetLabel(std::to_string(s.dof()) + " joints");
 }
 
-BENCHMARK_CAPTURE(tss_period, planar2, "planar2-cyclic-scaled")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(tss_period, puma560, "puma560-cyclic-scaled")->Unit(benchmark::kMicrosecond);
+using tss::scaling::ScalingMethod;
+BENCHMARK_CAPTURE(tss_period, planar2, "planar2-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(tss_period, puma560, "puma560-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(tss_period, iiwa7, "iiwa7-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(tss_period, planar2_profile, "planar2-cyclic-scaled", ScalingMethod::profile)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(tss_period, puma560_profile, "puma560-cyclic-scaled", ScalingMethod::profile)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(tss_period, iiwa7_profile, "iiwa7-cyclic-scaled", ScalingMethod::profile)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
