@@ -56,11 +56,14 @@ ScenarioRun run_scenario(const std::filesystem::path& file) {
     const scenario::ManipulatorScenario s = scenario::read_manipulator_scenario(root, file);
     simulation::ManipulatorRunResult run = s.scaling ? simulation::run_manipulator(s, simulation::make_trajectory_scaling(s))
                                                      : simulation::run_manipulator(s);
-    return {kind, s.header.name, std::move(run.trace), simulation::manipulator_summary_json(run.summary)};
+    std::string summary = simulation::manipulator_summary_json(run.summary);
+    return {kind, s.header.name, std::move(run.trace), std::move(summary)};
   }
   const scenario::FilterScenario s = scenario::read_filter_scenario(root, file);
   FilterRun run = run_filter_scenario(s);
-  return {kind, s.header.name, std::move(run.trace), filter_summary_json(s, run)};
+  // The summary reads the trace (its row count): make it before the trace is moved away.
+  std::string summary = filter_summary_json(s, run);
+  return {kind, s.header.name, std::move(run.trace), std::move(summary)};
 }
 
 RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions& options) {

@@ -1,5 +1,9 @@
+# The end-to-end tests read summary.json with a real JSON parser (tests only; the library writes
+# its JSON itself).
+find_package(nlohmann_json 3 REQUIRED)
+
 add_executable(tss_cli_tests test_cli.cpp)
-target_link_libraries(tss_cli_tests PRIVATE tss_io GTest::gtest_main)
+target_link_libraries(tss_cli_tests PRIVATE tss_io nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(tss_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tss_cli_tests PRIVATE TSS_BINARY="$<TARGET_FILE:tss>")
 add_dependencies(tss_cli_tests tss)

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "io/trace.hpp"
 #include "support/shell.hpp"
@@ -65,7 +66,56 @@ TEST_F(CliTest, RunWritesTheContractedColumns) {
                                           "proposed.dddx", "zm2002.x", "zm2002.dx", "zm2002.ddx", "zm2002.dddx"};
   EXPECT_EQ(trace.columns(), expected);
   EXPECT_EQ(trace.row_count(), 201u);
-  EXPECT_TRUE(fs::exists(out / "summary.json"));
+}
+
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);  // throws (failing the test) on anything that is not JSON
+}
+
+// summary.json parsed, and its values checked against the scenario (T = 0.01 s, 2 s, two filters).
+TEST_F(CliTest, FilterSummaryHoldsTheRunsValues) {
+  const fs::path out = dir_ / "out";
+  const Result r = tss("run " + write("s.yaml", kValid).string() + " -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json summary = read_json(out / "summary.json");
+  EXPECT_EQ(summary.at("name"), "cli");
+  EXPECT_EQ(summary.at("kind"), "filter");
+  EXPECT_DOUBLE_EQ(summary.at("sample_time").get<double>(), 0.01);
+  // samples at 0, T, ..., duration: duration / T + 1, and as many as trace.csv has rows.
+  ASSERT_TRUE(summary.at("samples").is_number_integer()) << summary.dump();
+  EXPECT_EQ(summary.at("samples").get<long>(), 2 / 0.01 + 1);
+  EXPECT_EQ(summary.at("samples").get<std::size_t>(), tss::io::read_trace_csv(out / "trace.csv").row_count());
+  const nlohmann::json& filters = summary.at("filters");
+  ASSERT_TRUE(filters.is_array());
+  ASSERT_EQ(filters.size(), 2u);
+  EXPECT_EQ(filters[0].at("name"), "proposed");
+  EXPECT_EQ(filters[1].at("name"), "zm2002");
+  for (const auto& f : filters) {
+    const nlohmann::json& v = f.at("max_violation");
+    for (const char* key : {"dx_min", "dx_max", "ddx_min", "ddx_max", "dddx_min", "dddx_max"}) {
+      ASSERT_TRUE(v.at(key).is_number()) << f.at("name") << " " << key << ": " << v.dump();
+      EXPECT_GE(v.at(key).get<double>(), 0) << key;
+    }
+    // The jerk bound holds exactly for both filters.
+    EXPECT_EQ(v.at("dddx_min").get<double>(), 0);
+    EXPECT_EQ(v.at("dddx_max").get<double>(), 0);
+    ASSERT_TRUE(f.at("jerk_sign_changes").is_number_integer());
+    EXPECT_GE(f.at("jerk_sign_changes").get<long>(), 1);  // a step up needs at least one reversal
+    EXPECT_GT(f.at("mean_step_ns").get<double>(), 0);
+    EXPECT_GE(f.at("max_step_ns").get<double>(), f.at("mean_step_ns").get<double>());
+    const nlohmann::json& reach = f.at("reach");
+    ASSERT_EQ(reach.size(), 2u);  // the two reference segments
+    EXPECT_EQ(reach[0].at("t").get<double>(), 0.0);
+    EXPECT_EQ(reach[1].at("t").get<double>(), 0.1);
+  }
+  // The proposed filter lands on r = 1 within the 1.9 s after the step, exactly.
+  const nlohmann::json& step = filters[0].at("reach")[1];
+  ASSERT_TRUE(step.at("settle_time").is_number()) << step.dump();
+  ASSERT_TRUE(step.at("exact_time").is_number()) << step.dump();
+  EXPECT_GT(step.at("settle_time").get<double>(), 0);
+  EXPECT_LE(step.at("settle_time").get<double>(), step.at("exact_time").get<double>());
+  EXPECT_LT(step.at("exact_time").get<double>(), 1.9);
 }
 
 TEST_F(CliTest, SameScenarioTwiceGivesByteIdenticalTraces) {
