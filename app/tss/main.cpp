@@ -1,8 +1,13 @@
 // The `tss` command (DESIGN.md §8): parses the command line and calls the library.
 // Exit status: 0 success, 1 a comparison or check failed, 2 bad input or usage.
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <exception>
+#include <new>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -12,12 +17,53 @@
 #include "runner/check.hpp"
 #include "runner/figures.hpp"
 #include "runner/run.hpp"
+#include "tss_version.hpp"
 
 namespace {
 
 constexpr int kSuccess = 0;
 constexpr int kFailed = 1;
 constexpr int kBadInput = 2;
+
+// Edit distance with adjacent transpositions counted once ("rnu" is one edit from "run").
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// The first word that is not an option must be a subcommand (tss has no global option taking
+// a value). Returns an error message for an unknown one, naming the nearest subcommand when it
+// is a plausible typo, or "" when the command line is fine so far.
+std::string unknown_subcommand(int argc, char** argv, const std::vector<std::string>& known) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view word = argv[i];
+    if (word.empty() || word.front() == '-') continue;
+    if (std::find(known.begin(), known.end(), word) != known.end()) return "";
+    std::string nearest;
+    std::size_t best = 0;
+    for (const std::string& name : known) {
+      const std::size_t distance = edit_distance(word, name);
+      if (nearest.empty() || distance < best) nearest = name, best = distance;
+    }
+    std::string message = "unknown subcommand '" + std::string(word) + "'";
+    if (best <= std::max<std::size_t>(2, nearest.size() / 3)) return message + "; did you mean '" + nearest + "'?";
+    message += " (subcommands:";
+    for (const std::string& name : known) message += " " + name;
+    return message + ")";
+  }
+  return "";
+}
 
 int run_command(const std::string& scenario, const tss::runner::RunOptions& options) {
   const tss::runner::RunReport report = tss::runner::run_scenario_file(scenario, options);
@@ -64,11 +110,11 @@ int check_command(const tss::runner::CheckOptions& options) {
   return failed == 0 ? kSuccess : kFailed;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int tss_main(int argc, char** argv) {
   CLI::App app{"tss: testbench for online trajectory generation and scaling"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("tss ") + TSS_VERSION + " (" + TSS_GIT_DESCRIBE + ")",
+                       "print the version and the git description of the build, and exit");
 
   std::string scenario;
   tss::runner::RunOptions run_options;
@@ -109,6 +155,15 @@ int main(int argc, char** argv) {
   figures->add_option("-o,--output", figures_options.output_dir, "output folder (default: results/figures)");
   figures->add_option("--scenarios", figures_options.scenarios_dir, "scenario folder (default: scenarios)");
 
+  std::vector<std::string> subcommands;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    subcommands.push_back(sub->get_name());
+  }
+  if (const std::string message = unknown_subcommand(argc, argv, subcommands); !message.empty()) {
+    std::fprintf(stderr, "tss: error: %s\n", message.c_str());
+    return kBadInput;
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -142,6 +197,22 @@ int main(int argc, char** argv) {
   } catch (const tss::runner::OutputError& error) {
     std::fprintf(stderr, "tss: error: %s\n", error.what());
     return kBadInput;
+  }
+  return kBadInput;
+}
+
+}  // namespace
+
+// Nothing escapes: whatever a subcommand throws ends as a message and exit status 2.
+int main(int argc, char** argv) {
+  try {
+    return tss_main(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("tss: error: out of memory\n", stderr);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "tss: error: %s\n", error.what());
+  } catch (...) {
+    std::fputs("tss: error: unexpected failure (unknown exception)\n", stderr);
   }
   return kBadInput;
 }

@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(tss_cli_tests test_cli.cpp)
 target_link_libraries(tss_cli_tests PRIVATE tss_io nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(tss_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(tss_cli_tests PRIVATE TSS_BINARY="$<TARGET_FILE:tss>")
+target_compile_definitions(tss_cli_tests PRIVATE TSS_BINARY="$<TARGET_FILE:tss>" TSS_VERSION="${PROJECT_VERSION}")
 add_dependencies(tss_cli_tests tss)
 gtest_discover_tests(tss_cli_tests)
 

@@ -170,6 +170,29 @@ TEST_F(CliTest, UsageErrorsAndMissingFilesExitTwo) {
   EXPECT_NE(missing.output.find("none.yaml"), std::string::npos) << missing.output;
 }
 
+TEST_F(CliTest, VersionNamesTheProjectVersionAndTheGitDescription) {
+  const Result r = tss("--version");
+  EXPECT_EQ(r.status, 0) << r.output;
+  // "tss 0.1 (44e697f-dirty)": the CMake project version, then git describe (or "unknown").
+  EXPECT_EQ(r.output.rfind("tss " TSS_VERSION " (", 0), 0u) << r.output;
+  const auto open = r.output.find('('), close = r.output.find(')');
+  ASSERT_NE(close, std::string::npos) << r.output;
+  EXPECT_GT(close, open + 1) << "empty git description: " << r.output;
+}
+
+TEST_F(CliTest, UnknownSubcommandSuggestsTheNearest) {
+  const Result typo = tss("rnu " + (dir_ / "s.yaml").string());
+  EXPECT_EQ(typo.status, 2);
+  EXPECT_NE(typo.output.find("unknown subcommand 'rnu'; did you mean 'run'?"), std::string::npos) << typo.output;
+  const Result check = tss("chekc");
+  EXPECT_EQ(check.status, 2);
+  EXPECT_NE(check.output.find("did you mean 'check'?"), std::string::npos) << check.output;
+  const Result far = tss("frobnicate");
+  EXPECT_EQ(far.status, 2);
+  EXPECT_NE(far.output.find("unknown subcommand 'frobnicate'"), std::string::npos) << far.output;
+  EXPECT_NE(far.output.find("validate"), std::string::npos) << far.output;  // lists what exists
+}
+
 TEST_F(CliTest, UnwritableOutputFolderExitsTwoWithoutPartialFiles) {
   const fs::path blocker = write("blocker", "a file where a folder should be");
   const Result r = tss("run " + write("s.yaml", kValid).string() + " -o " + (blocker / "out").string());
