@@ -1,7 +1,11 @@
 #include "scenario/yaml_map.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <system_error>
+
+#include <yaml-cpp/depthguard.h>
 
 namespace tss::scenario {
 
@@ -182,12 +186,67 @@ void YamlMap::finish() const {
   }
 }
 
-YamlMap load_yaml_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
+namespace {
+
+// Reads at most kMaxScenarioBytes (+1 to notice more): a device like /dev/zero or a huge file
+// is refused before the parser sees it.
+std::string read_bounded(const std::filesystem::path& file) {
+  std::error_code error;
+  if (std::filesystem::is_directory(file, error)) {
+    throw io::InputError({file.string(), 0, 0}, "", "is a directory, expected a scenario file (YAML)");
+  }
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw io::InputError({file.string(), 0, 0}, "", "cannot open scenario file");
+  std::string text(kMaxScenarioBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw io::InputError({file.string(), 0, 0}, "", "cannot read scenario file");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxScenarioBytes) {
+    throw io::InputError({file.string(), 0, 0}, "",
+                         "larger than the " + std::to_string(kMaxScenarioBytes / (1024 * 1024)) +
+                             " MB limit for scenario files");
+  }
+  return text;
+}
+
+// Where the first byte that is not UTF-8 is, so the error can point at it (yaml-cpp would
+// pass it on into names and messages).
+void require_utf8(const std::string& text, const std::filesystem::path& file) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    std::size_t length = byte < 0x80 ? 1 : (byte >> 5) == 0x6 ? 2 : (byte >> 4) == 0xE ? 3 : (byte >> 3) == 0x1E ? 4 : 0;
+    bool valid = length > 0 && i + length <= text.size() && !(length == 2 && byte < 0xC2);
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      valid = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+    }
+    if (!valid) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", byte);
+      throw io::InputError({file.string(), line, column}, "",
+                           std::string("byte ") + hex + " is not UTF-8 (scenario files are UTF-8 text)");
+    }
+    if (byte == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += length;
+  }
+}
+
+}  // namespace
+
+YamlMap load_yaml_file(const std::filesystem::path& file) {
+  const std::string text = read_bounded(file);
+  require_utf8(text, file);
   YAML::Node root;
   try {
-    root = YAML::Load(in);
+    root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& error) {
+    throw io::InputError({file.string(), error.mark.line + 1, error.mark.column + 1}, "",
+                         "YAML nesting too deep (the reader stops at about 500 levels)");
   } catch (const YAML::Exception& error) {
     const int line = error.mark.is_null() ? 0 : error.mark.line + 1;
     const int column = error.mark.is_null() ? 0 : error.mark.column + 1;

@@ -59,7 +59,12 @@ class YamlMap {
   mutable std::set<std::string> used_;
 };
 
-// Loads a YAML file whose document is a mapping. Parse errors become InputError with the line.
+// Largest scenario file read (a device such as /dev/zero, or a huge file, is refused unparsed).
+inline constexpr std::size_t kMaxScenarioBytes = 4 * 1024 * 1024;
+
+// Loads a YAML file whose document is a mapping. Parse errors become InputError with the line;
+// a directory, a file over kMaxScenarioBytes, bytes that are not UTF-8 and nesting past the
+// reader's depth limit are InputErrors too.
 YamlMap load_yaml_file(const std::filesystem::path& file);
 
 io::SourceLocation location_of(const YAML::Node& node, const std::string& file);
