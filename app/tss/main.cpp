@@ -75,11 +75,20 @@ int compare_command(const std::string& a, const std::string& b, const tss::io::C
                     bool verbose) {
   const tss::io::Trace trace_a = tss::io::read_trace_csv(a);
   const tss::io::Trace trace_b = tss::io::read_trace_csv(b);
-  for (const auto& [column, tolerance] : options.per_column) {
+  // A name in neither trace is a typo, not a column to skip: refuse it, naming every one.
+  std::vector<std::string> unknown;
+  const auto check_known = [&](const std::string& option, const std::string& column) {
     if (trace_a.find_column(column) < 0 && trace_b.find_column(column) < 0) {
-      throw tss::io::InputError({"<command line>", 0, 0}, "--column",
-                                "column '" + column + "' is in neither trace");
+      unknown.push_back(option + " " + column);
     }
+  };
+  for (const auto& entry : options.per_column) check_known("--column", entry.first);
+  for (const auto& column : options.ignore) check_known("--ignore", column);
+  if (!unknown.empty()) {
+    std::string list;
+    for (const auto& item : unknown) list += (list.empty() ? "" : ", ") + ("'" + item + "'");
+    throw tss::io::InputError({"<command line>", 0, 0}, "",
+                              "column(s) in neither " + a + " nor " + b + ": " + list);
   }
   const tss::io::CompareResult result = tss::io::compare_traces(trace_a, trace_b, options);
   std::fputs(tss::io::format_report(result, {a, b, verbose}).c_str(), stdout);

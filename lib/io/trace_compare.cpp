@@ -55,6 +55,20 @@ double parse_tolerance_number(const std::string& text, const std::string& column
   return value;
 }
 
+// "line 5 (data row 3, 0-based)", "line 5 of A, line 6 of B (data row 3, 0-based)", or
+// "data row 3 (0-based)" for traces not read from files.
+std::string where(std::size_t row, long line_a, long line_b) {
+  std::string lines;
+  if (line_a > 0 && line_a == line_b) {
+    lines = "line " + std::to_string(line_a);
+  } else {
+    if (line_a > 0) lines = "line " + std::to_string(line_a) + " of A";
+    if (line_b > 0) lines += (lines.empty() ? "" : ", ") + ("line " + std::to_string(line_b) + " of B");
+  }
+  if (lines.empty()) return "data row " + std::to_string(row) + " (0-based)";
+  return lines + " (data row " + std::to_string(row) + ", 0-based)";
+}
+
 }  // namespace
 
 bool values_match(double a, double b, const Tolerance& tolerance) {
@@ -102,21 +116,23 @@ CompareResult compare_traces(const Trace& a, const Trace& b, const CompareOption
       accumulate_difference(va, vb, report);
       if (!values_match(va, vb, tolerance) && report.mismatches++ == 0) {
         report.first_mismatch_row = row;
+        report.first_mismatch_line_a = a.source_line(row);
       }
     }
     // Columns are visited left to right, so a strict comparison keeps the leftmost on ties.
     if (report.mismatches > 0 && (!result.first || report.first_mismatch_row < result.first->row)) {
       const std::size_t row = report.first_mismatch_row;
-      result.first = Divergence{name, row,
+      result.first = Divergence{name, row, a.source_line(row), b.source_line(row),
                                 a_time < 0 ? std::numeric_limits<double>::quiet_NaN()
                                            : a.at(row, static_cast<std::size_t>(a_time)),
                                 a.at(row, ca), b.at(row, cb)};
     }
     if (name == "t" && report.mismatches > 0) {
       // Every other column is then compared at different times; say so up front.
+      const std::size_t row = report.first_mismatch_row;
       result.structural.push_back(printf_string(
-          "time grids differ from row %zu (A: t = %.17g, B: t = %.17g)", report.first_mismatch_row,
-          a.at(report.first_mismatch_row, ca), b.at(report.first_mismatch_row, cb)));
+          "time grids differ from %s (A: t = %.17g, B: t = %.17g)",
+          where(row, a.source_line(row), b.source_line(row)).c_str(), a.at(row, ca), b.at(row, cb)));
     }
     result.columns.push_back(std::move(report));
   }
@@ -141,8 +157,8 @@ std::string format_report(const CompareResult& result, const ReportOptions& opti
   for (const auto& line : result.structural) out += "  " + line + "\n";
   if (result.first) {
     const Divergence& d = *result.first;
-    out += printf_string("first divergence: column '%s', row %zu, t = %.17g\n", d.column.c_str(),
-                         d.row, d.t);
+    out += printf_string("first divergence: column '%s', %s, t = %.17g\n", d.column.c_str(),
+                         where(d.row, d.line_a, d.line_b).c_str(), d.t);
     out += printf_string("  A: %.17g\n  B: %.17g\n", d.a, d.b);
   }
 
@@ -152,12 +168,15 @@ std::string format_report(const CompareResult& result, const ReportOptions& opti
   for (const auto& c : result.columns) width = std::max(width, c.name.size());
   const int w = static_cast<int>(width);
   out += options.verbose ? "columns:\n" : "columns with mismatches:\n";
-  out += printf_string("  %-*s %10s %10s %12s %12s\n", w, "column", "mismatches", "first row",
+  // Where each column first differs: its line in A's file, or its 0-based data row.
+  out += printf_string("  %-*s %10s %12s %12s %12s\n", w, "column", "mismatches", "first at",
                        "max |A-B|", "max rel");
   for (const auto& c : result.columns) {
     if (!options.verbose && c.mismatches == 0) continue;
-    const std::string first_row = c.mismatches > 0 ? std::to_string(c.first_mismatch_row) : "-";
-    out += printf_string("  %-*s %10zu %10s %12.4g %12.4g\n", w, c.name.c_str(), c.mismatches,
+    const std::string first_row = c.mismatches == 0 ? "-"
+                                  : c.first_mismatch_line_a > 0 ? "line " + std::to_string(c.first_mismatch_line_a)
+                                                                : "row " + std::to_string(c.first_mismatch_row);
+    out += printf_string("  %-*s %10zu %12s %12.4g %12.4g\n", w, c.name.c_str(), c.mismatches,
                          first_row.c_str(), c.max_abs_diff, c.max_rel_diff);
   }
   return out;
@@ -200,7 +219,11 @@ Trace decimate_rows(const Trace& trace, std::size_t every) {
   std::vector<double> row(trace.column_count());
   for (std::size_t r = 0; r < trace.row_count(); r += every) {
     for (std::size_t c = 0; c < row.size(); ++c) row[c] = trace.at(r, c);
-    out.add_row(row);
+    if (trace.source_line(r) > 0) {
+      out.add_row(row, trace.source_line(r));
+    } else {
+      out.add_row(row);
+    }
   }
   return out;
 }

@@ -36,12 +36,15 @@ struct ColumnReport {
   double max_rel_diff = 0;  // max |a - b| / max(|a|, |b|), 0 where both are 0
   std::size_t mismatches = 0;
   std::size_t first_mismatch_row = 0;  // 0-based data row; meaningful only when mismatches > 0
+  long first_mismatch_line_a = 0;      // that row's line in A's file (header = 1), 0: not from a file
 };
 
 // The first cell that does not match: smallest row, then leftmost column (in A's order).
 struct Divergence {
   std::string column;
   std::size_t row = 0;  // 0-based data row
+  long line_a = 0;      // the row's line in A's file and in B's (header = line 1); 0: not from a file
+  long line_b = 0;
   double t = 0;         // A's time at that row (NaN when A has no column "t")
   double a = 0;
   double b = 0;
@@ -63,7 +66,8 @@ struct ReportOptions {
   bool verbose = false;  // list every column in the summary, not only those with mismatches
 };
 
-// Human-readable report: verdict, structural differences, the first divergence with both values
+// Human-readable report: verdict, structural differences, the first divergence (at its file line
+// when the traces were read from files, with the 0-based data row beside it) with both values
 // printed with %.17g, then a per-column table.
 std::string format_report(const CompareResult& result, const ReportOptions& options = {});
 

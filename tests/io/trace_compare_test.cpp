@@ -84,7 +84,7 @@ TEST(TraceCompare, PerturbationBeyondToleranceNamesTheCell) {
 
   const std::string report = format_report(result, {"golden.csv", "run.csv", false});
   EXPECT_NE(report.find("A: golden.csv\nB: run.csv\n"), std::string::npos) << report;
-  EXPECT_NE(report.find("first divergence: column 'y', row 3, t = 0.29999999999999999"),
+  EXPECT_NE(report.find("first divergence: column 'y', data row 3 (0-based), t = 0.29999999999999999"),
             std::string::npos)
       << report;
   EXPECT_NE(report.find("A: -3.5\n"), std::string::npos) << report;
@@ -238,7 +238,7 @@ TEST(TraceCompare, TimeGridMismatchIsStructural) {
   const CompareResult result = compare_traces(base.trace(), shifted.trace());
   EXPECT_FALSE(result.same);
   ASSERT_EQ(result.structural.size(), 1u);
-  EXPECT_EQ(result.structural[0].rfind("time grids differ from row 0", 0), 0u) << result.structural[0];
+  EXPECT_EQ(result.structural[0].rfind("time grids differ from data row 0 (0-based)", 0), 0u) << result.structural[0];
   ASSERT_TRUE(result.first.has_value());
   EXPECT_EQ(result.first->column, "t");
   EXPECT_EQ(result.first->b, 0.05);
