@@ -12,8 +12,14 @@ Header read_header(const YamlMap& root) {
   Header header;
   header.kind = root.text("kind");
   header.name = root.text("name");
-  if (header.name.empty() || header.name.find('/') != std::string::npos) {
-    root.fail("name", "expected a non-empty name without '/'");
+  // The name becomes a folder (results/runs/<name>/) and a golden file (<name>.csv): it must be
+  // one plain file name, not a path and not "." or "..".
+  if (header.name.empty() || header.name == "." || header.name == ".." ||
+      header.name.find_first_of(std::string("/\0", 2)) != std::string::npos) {
+    std::string shown;
+    for (const char c : header.name) shown += c == '\0' ? std::string("\\0") : std::string(1, c);
+    root.fail("name", "expected a plain file name (not empty, '.' or '..', no '/' or NUL byte), found '" +
+                          shown + "'");
   }
   header.sample_time = root.number("sample_time");
   if (!(header.sample_time > 0) || header.sample_time > 1) {
