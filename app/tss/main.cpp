@@ -95,27 +95,54 @@ int compare_command(const std::string& a, const std::string& b, const tss::io::C
   return result.same ? kSuccess : kFailed;
 }
 
+// Exit status: 2 when a scenario is invalid or two share a name (bad input), else 1 when a
+// trace differs, a golden is missing or one is left without a scenario, else 0.
 int check_command(const tss::runner::CheckOptions& options) {
   using Outcome = tss::runner::CheckEntry::Outcome;
-  int failed = 0, passed = 0;
+  int failed = 0, passed = 0, updated = 0;
+  bool bad_input = false;
   for (const auto& entry : tss::runner::check_goldens(options)) {
+    const char* name = entry.name.c_str();
     switch (entry.outcome) {
       case Outcome::same:
-        std::printf("same     %s\n", entry.name.c_str());
+        std::printf("same      %s\n", name);
         ++passed;
         break;
-      case Outcome::updated: std::printf("updated  %s\n", entry.name.c_str()); break;
+      case Outcome::updated:
+        std::printf("updated   %s\n", name);
+        ++updated;
+        break;
       case Outcome::missing_golden:
-        std::printf("MISSING  %s (no golden; run tss check --update)\n", entry.name.c_str());
+        std::printf("MISSING   %s (no golden; run tss check --update %s)\n", name, name);
         ++failed;
         break;
       case Outcome::differ:
-        std::printf("DIFFER   %s\n%s\n", entry.name.c_str(), entry.report.c_str());
+        std::printf("DIFFER    %s\n%s\n", name, entry.report.c_str());
+        ++failed;
+        break;
+      case Outcome::invalid:
+        std::printf("INVALID   %s: %s\n", entry.scenario.string().c_str(), entry.report.c_str());
+        ++failed;
+        bad_input = true;
+        break;
+      case Outcome::duplicate_name:
+        std::printf("DUPLICATE %s: %s %s\n", name, entry.scenario.string().c_str(), entry.report.c_str());
+        ++failed;
+        bad_input = true;
+        break;
+      case Outcome::orphan_golden:
+        std::printf("ORPHAN    %s: %s (delete it, or restore the scenario)\n", entry.scenario.string().c_str(),
+                    entry.report.c_str());
         ++failed;
         break;
     }
   }
-  if (!options.update) std::printf("check: %d passed, %d failed\n", passed, failed);
+  if (options.update) {
+    std::printf("check --update: %d updated, %d failed\n", updated, failed);
+  } else {
+    std::printf("check: %d passed, %d failed\n", passed, failed);
+  }
+  if (bad_input) return kBadInput;
   return failed == 0 ? kSuccess : kFailed;
 }
 
@@ -155,6 +182,7 @@ int tss_main(int argc, char** argv) {
   tss::runner::CheckOptions check_options;
   CLI::App* check = app.add_subcommand("check", "run every scenario and compare with its golden trace");
   check->add_flag("--update", check_options.update, "rewrite the golden traces instead");
+  check->add_option("names", check_options.names, "scenario names to check or update (default: all)");
   check->add_option("--scenarios", check_options.scenarios_dir, "scenario folder (default: scenarios)");
   check->add_option("--golden", check_options.golden_dir, "golden folder (default: results/golden)");
 

@@ -219,4 +219,85 @@ TEST_F(CliTest, CompareReportsTheFirstDivergence) {
   EXPECT_NE(bad.output.find("bad.csv:3"), std::string::npos) << bad.output;
 }
 
+// tss check over a scenario folder of its own: every problem reported, exit status by the worst.
+class CheckTest : public CliTest {
+ protected:
+  Result check(const std::string& extra) {
+    return tss("check --scenarios " + (dir_ / "scenarios").string() + " --golden " + (dir_ / "golden").string() +
+               " " + extra);
+  }
+  void scenario(const std::string& file, const std::string& name) {
+    fs::create_directories(dir_ / "scenarios");
+    std::ofstream(dir_ / "scenarios" / file) << replaced("name: cli", "name: " + name);
+  }
+};
+
+TEST_F(CheckTest, EmptyScenarioFolderFails) {
+  fs::create_directories(dir_ / "scenarios");
+  const Result r = check("");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("no scenario files"), std::string::npos) << r.output;
+}
+
+TEST_F(CheckTest, UpdateNamedUpdatesOnlyThose) {
+  scenario("a.yaml", "alpha");
+  scenario("b.yaml", "beta");
+  scenario("c.yaml", "gamma");
+  const Result named = check("--update alpha gamma");
+  ASSERT_EQ(named.status, 0) << named.output;
+  EXPECT_TRUE(fs::exists(dir_ / "golden" / "alpha.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "golden" / "beta.csv")) << named.output;
+  EXPECT_TRUE(fs::exists(dir_ / "golden" / "gamma.csv"));
+  // beta has none yet: MISSING, with the command that makes it.
+  const Result missing = check("");
+  EXPECT_EQ(missing.status, 1) << missing.output;
+  EXPECT_NE(missing.output.find("MISSING   beta (no golden; run tss check --update beta)"), std::string::npos)
+      << missing.output;
+  EXPECT_NE(missing.output.find("same      alpha"), std::string::npos) << missing.output;
+  const Result unknown = check("--update alpha delta");
+  EXPECT_EQ(unknown.status, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("'delta'"), std::string::npos) << unknown.output;
+  ASSERT_EQ(check("--update").status, 0);  // plain --update: all of them
+  EXPECT_TRUE(fs::exists(dir_ / "golden" / "beta.csv"));
+  const Result all = check("");
+  EXPECT_EQ(all.status, 0) << all.output;
+  EXPECT_NE(all.output.find("check: 3 passed, 0 failed"), std::string::npos) << all.output;
+}
+
+TEST_F(CheckTest, ReportsEveryFailureDuplicatesAndOrphans) {
+  scenario("a.yaml", "alpha");
+  scenario("b.yaml", "twin");
+  scenario("c.yaml", "twin");
+  scenario("d.yaml", "delta");
+  ASSERT_EQ(check("--update alpha delta").status, 0);
+  std::string bad = replaced("duration: 2", "duration: two");
+  std::ofstream(dir_ / "scenarios" / "a0-bad.yaml") << bad.replace(bad.find("name: cli"), 9, "name: bad1");
+  bad = replaced("sample_time: 0.01", "sample_time: -1");
+  std::ofstream(dir_ / "scenarios" / "z-bad.yaml") << bad.replace(bad.find("name: cli"), 9, "name: bad2");
+  std::ofstream(dir_ / "golden" / "renamed.csv") << "t,x\n0,1\n";
+  const Result r = check("");
+  EXPECT_EQ(r.status, 2) << r.output;  // invalid scenarios are bad input
+  // Both invalid scenarios, not only the first; the valid ones were still checked.
+  EXPECT_NE(r.output.find("a0-bad.yaml:4:11: key 'duration'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("z-bad.yaml:3:14: key 'sample_time'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("same      alpha"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("same      delta"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("DUPLICATE twin: " + (dir_ / "scenarios" / "b.yaml").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("DUPLICATE twin: " + (dir_ / "scenarios" / "c.yaml").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ORPHAN    " + (dir_ / "golden" / "renamed.csv").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("check: 2 passed, 5 failed"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "golden" / "twin.csv"));
+}
+
+TEST_F(CheckTest, DifferingGoldenFailsWithOne) {
+  scenario("a.yaml", "alpha");
+  ASSERT_EQ(check("--update").status, 0);
+  std::string changed = replaced("name: cli", "name: alpha");
+  std::ofstream(dir_ / "scenarios" / "a.yaml") << changed.replace(changed.find("r: 1}"), 5, "r: 2}");
+  const Result r = check("");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("DIFFER    alpha"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("first divergence: column 'r', line "), std::string::npos) << r.output;
+}
+
 }  // namespace
