@@ -19,3 +19,11 @@ add_dependencies(tss_run_figures_tests tss)
 # tss renders with OSMesa, whose few never-freed allocations LeakSanitizer would report.
 gtest_discover_tests(tss_run_figures_tests PROPERTIES ENVIRONMENT
   "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")
+
+# Hostile inputs, each through the real binary under `timeout` (tests/app/hostile_input_test.cpp).
+add_executable(tss_hostile_input_tests hostile_input_test.cpp)
+target_link_libraries(tss_hostile_input_tests PRIVATE tss_io GTest::gtest_main)
+target_include_directories(tss_hostile_input_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(tss_hostile_input_tests PRIVATE TSS_BINARY="$<TARGET_FILE:tss>")
+add_dependencies(tss_hostile_input_tests tss)
+gtest_discover_tests(tss_hostile_input_tests)
