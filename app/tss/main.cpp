@@ -1,8 +1,13 @@
 // The `tss` command (DESIGN.md §8): parses the command line and calls the library.
 // Exit status: 0 success, 1 a comparison or check failed, 2 bad input or usage.
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <exception>
+#include <new>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -12,12 +17,53 @@
 #include "runner/check.hpp"
 #include "runner/figures.hpp"
 #include "runner/run.hpp"
+#include "tss_version.hpp"
 
 namespace {
 
 constexpr int kSuccess = 0;
 constexpr int kFailed = 1;
 constexpr int kBadInput = 2;
+
+// Edit distance with adjacent transpositions counted once ("rnu" is one edit from "run").
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// The first word that is not an option must be a subcommand (tss has no global option taking
+// a value). Returns an error message for an unknown one, naming the nearest subcommand when it
+// is a plausible typo, or "" when the command line is fine so far.
+std::string unknown_subcommand(int argc, char** argv, const std::vector<std::string>& known) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view word = argv[i];
+    if (word.empty() || word.front() == '-') continue;
+    if (std::find(known.begin(), known.end(), word) != known.end()) return "";
+    std::string nearest;
+    std::size_t best = 0;
+    for (const std::string& name : known) {
+      const std::size_t distance = edit_distance(word, name);
+      if (nearest.empty() || distance < best) nearest = name, best = distance;
+    }
+    std::string message = "unknown subcommand '" + std::string(word) + "'";
+    if (best <= std::max<std::size_t>(2, nearest.size() / 3)) return message + "; did you mean '" + nearest + "'?";
+    message += " (subcommands:";
+    for (const std::string& name : known) message += " " + name;
+    return message + ")";
+  }
+  return "";
+}
 
 int run_command(const std::string& scenario, const tss::runner::RunOptions& options) {
   const tss::runner::RunReport report = tss::runner::run_scenario_file(scenario, options);
@@ -29,46 +75,82 @@ int compare_command(const std::string& a, const std::string& b, const tss::io::C
                     bool verbose) {
   const tss::io::Trace trace_a = tss::io::read_trace_csv(a);
   const tss::io::Trace trace_b = tss::io::read_trace_csv(b);
-  for (const auto& [column, tolerance] : options.per_column) {
+  // A name in neither trace is a typo, not a column to skip: refuse it, naming every one.
+  std::vector<std::string> unknown;
+  const auto check_known = [&](const std::string& option, const std::string& column) {
     if (trace_a.find_column(column) < 0 && trace_b.find_column(column) < 0) {
-      throw tss::io::InputError({"<command line>", 0, 0}, "--column",
-                                "column '" + column + "' is in neither trace");
+      unknown.push_back(option + " " + column);
     }
+  };
+  for (const auto& entry : options.per_column) check_known("--column", entry.first);
+  for (const auto& column : options.ignore) check_known("--ignore", column);
+  if (!unknown.empty()) {
+    std::string list;
+    for (const auto& item : unknown) list += (list.empty() ? "" : ", ") + ("'" + item + "'");
+    throw tss::io::InputError({"<command line>", 0, 0}, "",
+                              "column(s) in neither " + a + " nor " + b + ": " + list);
   }
   const tss::io::CompareResult result = tss::io::compare_traces(trace_a, trace_b, options);
   std::fputs(tss::io::format_report(result, {a, b, verbose}).c_str(), stdout);
   return result.same ? kSuccess : kFailed;
 }
 
+// Exit status: 2 when a scenario is invalid or two share a name (bad input), else 1 when a
+// trace differs, a golden is missing or one is left without a scenario, else 0.
 int check_command(const tss::runner::CheckOptions& options) {
   using Outcome = tss::runner::CheckEntry::Outcome;
-  int failed = 0, passed = 0;
+  int failed = 0, passed = 0, updated = 0;
+  bool bad_input = false;
   for (const auto& entry : tss::runner::check_goldens(options)) {
+    const char* name = entry.name.c_str();
     switch (entry.outcome) {
       case Outcome::same:
-        std::printf("same     %s\n", entry.name.c_str());
+        std::printf("same      %s\n", name);
         ++passed;
         break;
-      case Outcome::updated: std::printf("updated  %s\n", entry.name.c_str()); break;
+      case Outcome::updated:
+        std::printf("updated   %s\n", name);
+        ++updated;
+        break;
       case Outcome::missing_golden:
-        std::printf("MISSING  %s (no golden; run tss check --update)\n", entry.name.c_str());
+        std::printf("MISSING   %s (no golden; run tss check --update %s)\n", name, name);
         ++failed;
         break;
       case Outcome::differ:
-        std::printf("DIFFER   %s\n%s\n", entry.name.c_str(), entry.report.c_str());
+        std::printf("DIFFER    %s\n%s\n", name, entry.report.c_str());
+        ++failed;
+        break;
+      case Outcome::invalid:
+        std::printf("INVALID   %s: %s\n", entry.scenario.string().c_str(), entry.report.c_str());
+        ++failed;
+        bad_input = true;
+        break;
+      case Outcome::duplicate_name:
+        std::printf("DUPLICATE %s: %s %s\n", name, entry.scenario.string().c_str(), entry.report.c_str());
+        ++failed;
+        bad_input = true;
+        break;
+      case Outcome::orphan_golden:
+        std::printf("ORPHAN    %s: %s (delete it, or restore the scenario)\n", entry.scenario.string().c_str(),
+                    entry.report.c_str());
         ++failed;
         break;
     }
   }
-  if (!options.update) std::printf("check: %d passed, %d failed\n", passed, failed);
+  if (options.update) {
+    std::printf("check --update: %d updated, %d failed\n", updated, failed);
+  } else {
+    std::printf("check: %d passed, %d failed\n", passed, failed);
+  }
+  if (bad_input) return kBadInput;
   return failed == 0 ? kSuccess : kFailed;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int tss_main(int argc, char** argv) {
   CLI::App app{"tss: testbench for online trajectory generation and scaling"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("tss ") + TSS_VERSION + " (" + TSS_GIT_DESCRIBE + ")",
+                       "print the version and the git description of the build, and exit");
 
   std::string scenario;
   tss::runner::RunOptions run_options;
@@ -100,6 +182,7 @@ int main(int argc, char** argv) {
   tss::runner::CheckOptions check_options;
   CLI::App* check = app.add_subcommand("check", "run every scenario and compare with its golden trace");
   check->add_flag("--update", check_options.update, "rewrite the golden traces instead");
+  check->add_option("names", check_options.names, "scenario names to check or update (default: all)");
   check->add_option("--scenarios", check_options.scenarios_dir, "scenario folder (default: scenarios)");
   check->add_option("--golden", check_options.golden_dir, "golden folder (default: results/golden)");
 
@@ -108,6 +191,15 @@ int main(int argc, char** argv) {
   figures->add_option("names", figures_options.names, "figures to make (default: all)");
   figures->add_option("-o,--output", figures_options.output_dir, "output folder (default: results/figures)");
   figures->add_option("--scenarios", figures_options.scenarios_dir, "scenario folder (default: scenarios)");
+
+  std::vector<std::string> subcommands;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    subcommands.push_back(sub->get_name());
+  }
+  if (const std::string message = unknown_subcommand(argc, argv, subcommands); !message.empty()) {
+    std::fprintf(stderr, "tss: error: %s\n", message.c_str());
+    return kBadInput;
+  }
 
   try {
     app.parse(argc, argv);
@@ -142,6 +234,22 @@ int main(int argc, char** argv) {
   } catch (const tss::runner::OutputError& error) {
     std::fprintf(stderr, "tss: error: %s\n", error.what());
     return kBadInput;
+  }
+  return kBadInput;
+}
+
+}  // namespace
+
+// Nothing escapes: whatever a subcommand throws ends as a message and exit status 2.
+int main(int argc, char** argv) {
+  try {
+    return tss_main(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fputs("tss: error: out of memory\n", stderr);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "tss: error: %s\n", error.what());
+  } catch (...) {
+    std::fputs("tss: error: unexpected failure (unknown exception)\n", stderr);
   }
   return kBadInput;
 }
