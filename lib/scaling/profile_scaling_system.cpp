@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <cstdio>
+#include <cstdlib>
+
+#include "filter/stopping.hpp"
 
 namespace tss::scaling {
 
@@ -66,6 +70,48 @@ void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
   }
   const BoundsOptions& b = settings_.bounds;
   profile_.compute(*path_, table_, effective_, ceiling, {settings_.profile_margin, b.max_speed, b.max_acceleration});
+
+  // The target of the speed reference on every node: the largest speed from which the
+  // jerk-limited brake at the node's own S-, U- (at that speed) stays under the profile. A
+  // function of u alone, so that the reference does not move with the filter's own state.
+  const auto nodes = static_cast<std::size_t>(table_.intervals()) + 1;
+  target_x_.assign(nodes, 0.0);
+  for (std::size_t i = 0; i + 1 < nodes; ++i) {
+    const double u = table_.node(static_cast<int>(i)), v = profile_.max_speed(u);
+    // S- at that speed and rest in u''; U- the narrowest of rest, braking and accelerating (the
+    // jerk and torque-rate terms 3 f'' u' u'' and (a' + 2 b) u' u'' move it with u'').
+    filter::Bounds there = intervals_at(u, v, 0.0).bounds;
+    for (const double ddu : {kBrakeShare * there.ddx_min, kBrakeShare * there.ddx_max}) {
+      there.dddx_min = std::max(there.dddx_min, intervals_at(u, v, ddu).bounds.dddx_min);
+    }
+    // The brake from a speed s covers about s tau by time tau, so the largest s that it keeps under
+    // the profile is a fixed point: bisection on s in [0, v] (feasible speeds form an interval).
+    double lo = 0, hi = v;
+    if (profile_speed_ahead(u, hi, 0.0, there, kBrakeShare) < hi) {
+      for (int k = 0; k < 40 && hi - lo > 1e-9 * hi; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (profile_speed_ahead(u, mid, 0.0, there, kBrakeShare) >= mid ? lo : hi) = mid;
+      }
+      hi = lo;
+    }
+    const double speed = hi;
+    target_x_[i] = speed * speed;
+  }
+  // Its acceleration along the path, u'' = (d(u'^2)/du) / 2, at the nodes (central differences),
+  // interpolated linearly so that it has no jumps.
+  target_ddu_.assign(nodes, 0.0);
+  const double h = table_.spacing();
+  for (std::size_t i = 1; i + 1 < nodes; ++i) target_ddu_[i] = (target_x_[i + 1] - target_x_[i - 1]) / (4 * h);
+  target_ddu_.front() = (target_x_[1] - target_x_[0]) / (2 * h);
+  target_ddu_.back() = (target_x_[nodes - 1] - target_x_[nodes - 2]) / (2 * h);
+}
+
+std::pair<double, double> ProfileScalingSystem::target_at(double u) const {
+  const double s = std::clamp(u / table_.spacing(), 0.0, static_cast<double>(table_.intervals()));
+  const auto i = std::min(static_cast<std::size_t>(s), target_x_.size() - 2);
+  const double w = s - static_cast<double>(i);
+  const double x = (1 - w) * target_x_[i] + w * target_x_[i + 1];
+  return {std::sqrt(std::max(0.0, x)), (1 - w) * target_ddu_[i] + w * target_ddu_[i + 1]};
 }
 
 BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double ddu) {
@@ -122,25 +168,23 @@ double ProfileScalingSystem::profile_speed_ahead(double u, double du, double ddu
   return speed;
 }
 
-double ProfileScalingSystem::catch_up_speed(const path::SourceInput& input, double u, const filter::Bounds& bounds,
-                                              double share) const {
-  // u must never run ahead of u_d (nor past the end of the path): close the gap u_d - u no
-  // faster than a relative speed dv that a jerk-limited stop (deceleration a and jerk j:
-  // `share` of the current S- and U-) takes away within the gap. Such a stop covers
-  // dv sqrt(dv / j) when dv <= a^2 / j (the deceleration never reaches a) and
-  // dv^2 / (2 a) + dv a / (2 j) otherwise; the first keeps the approach finite (dv ~ gap^(2/3)).
-  const double gap = std::max(0.0, input.desired.u - u);
-  const double a = -bounds.ddx_min * share, j = -bounds.dddx_min * share;
-  const double closing = gap <= a * a * a / (j * j) ? std::cbrt(j * gap * gap)
-                                                    : a * (-a / (2 * j) + std::sqrt(a * a / (4 * j * j) + 2 * gap / a));
-  // While u = u_d and u_d accelerates, the cap must stay clear of the speed u_d is heading for
-  // (the filter's viability brakes a positive u'' before any speed bound).
-  const double ddu_d = std::max(0.0, input.desired.ddu);
-  const double heading = ddu_d * ddu_d / (2 * -bounds.dddx_min) + ddu_d * filter_.sample_time();
-  return std::max(0.0, input.desired.du) + heading + closing;
+filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now, const filter::Bounds& bounds) {
+  // A ramp at the target speed, placed so that the filter's fastest change of speed onto it
+  // ends exactly on it (the state is on its braking surface): tracking it is a pure change of
+  // speed, made with the filter's own bang-zero-bang jerk and within the bounds it keeps. Its
+  // acceleration is the target's rate over the last period (noise-free: the target is a
+  // function of the commanded state), within the acceleration bounds.
+  const double T = filter_.sample_time();
+  // The target's own acceleration holds only near it (a parabola is a local model of the
+  // target curve); far from it the ramp is level. Blended so that the reference has no jump.
+  const double near = std::clamp(1 - std::abs(now.dx - target_speed_) / (0.1 * target_speed_ + 1e-9), 0.0, 1.0);
+  const double ddr = near * std::clamp(target_ddu_now_, 0.5 * bounds.ddx_min, 0.5 * bounds.ddx_max);
+  const filter::StopLimits limits{bounds.dddx_max, -bounds.dddx_min, bounds.ddx_max - ddr, ddr - bounds.ddx_min};
+  const filter::Stop stop = filter::fastest_stop(now.dx - target_speed_, now.ddx - ddr, limits, T);
+  return {now.x + stop.offset, target_speed_, ddr};
 }
 
-filter::Bounds ProfileScalingSystem::bounds_now(const path::SourceInput& input, const filter::State& now) {
+filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   const double u = std::clamp(now.x, 0.0, path_->length()), du = std::max(now.dx, 0.0), ddu = now.ddx;
   const BoundsEstimate estimate = intervals_at(u, du, ddu);
   status_ = estimate.status;
@@ -155,15 +199,13 @@ filter::Bounds ProfileScalingSystem::bounds_now(const path::SourceInput& input, 
     const BoundsEstimate later = intervals_at(u_later, du_later, 0.0);
     bounds.ddx_max = std::max(0.0, std::min(bounds.ddx_max, later.bounds.ddx_max));
   }
-  // R+ is held while it stays within what the full S- and U- can brake from (the filter keeps
-  // constant bounds exactly and rides moving ones poorly); it is set anew to what half of them
-  // can brake from when it must come down, or when that is more than hold_margin above it.
-  const double upper = std::min({estimate.velocity_bound, profile_speed_ahead(u, du, ddu, bounds, 1.0),
-                                 catch_up_speed(input, u, bounds, 1.0)});
-  const double target = std::min({estimate.velocity_bound, profile_speed_ahead(u, du, ddu, bounds, 0.5),
-                                  catch_up_speed(input, u, bounds, 0.5)});
-  if (held_speed_ > upper || target > held_speed_ * (1 + kHoldMargin)) held_speed_ = target;
-  bounds.dx_max = std::max(0.0, held_speed_);
+  // The speed the path allows from here (the profile, with the jerk-limited brake) and the
+  // closing speed that keeps u behind u_d: the target of the speed reference (next()).
+  const auto [speed, acceleration] = target_at(u);
+  // The profile was made for the limits less the reserve; the measured disturbance moves the
+  // torque limits since, so the estimator's high-speed cap at this state caps the target too.
+  target_speed_ = std::min({estimate.velocity_bound, estimate.speed_cap, speed});
+  target_ddu_now_ = acceleration;
   return bounds;
 }
 
@@ -185,24 +227,39 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     narrow_torque_limits();
   }
   last_state_ = now;
-  filter::Bounds bounds = bounds_now(input, now);
+  filter::Bounds bounds = bounds_now(now);
   const BoundsStatus status = status_;
   recovering_ = recovering_ && !inside(now, bounds);
-  const filter::Reference reference{input.desired.u, input.desired.du, input.desired.ddu};
+  const filter::Reference desired{input.desired.u, input.desired.du, input.desired.ddu};
 
-  // Step 3: anticipation. Narrowing never passes the current state, so it stays inside.
+  // Step 2: anticipation. Narrowing never passes the current state, so it stays inside.
   for (int attempt = 0; attempt < 2 && !recovering_; ++attempt) {
     filter::JerkFilter trial = filter_;
-    trial.step(reference, bounds);
+    trial.step(desired, bounds);
     const filter::State& then = trial.state();
-    const filter::Bounds there =
-        intervals_at(std::clamp(then.x, 0.0, path_->length()), std::max(then.dx, 0.0), then.ddx).bounds;
+    const BoundsEstimate next_estimate =
+        intervals_at(std::clamp(then.x, 0.0, path_->length()), std::max(then.dx, 0.0), then.ddx);
+    filter::Bounds there = next_estimate.bounds;
+    there.dx_max = next_estimate.velocity_bound;  // as in bounds_now: the cap is in the profile
     if (inside(then, there)) break;
     bounds.dx_max = std::max(now.dx, std::min(bounds.dx_max, there.dx_max));
     bounds.ddx_max = std::max(now.ddx, std::min(bounds.ddx_max, there.ddx_max));
     bounds.ddx_min = std::min(now.ddx, std::max(bounds.ddx_min, there.ddx_min));
   }
-  const filter::Sample sample = filter_.step(reference, bounds);
+  // Step 3: the filter follows whichever of u_d, the speed reference and rest at u_f asks for the
+  // smallest jerk (the last keeps it from running past the end of the path).
+  const filter::Reference candidates[] = {desired, speed_reference(now, bounds), {path_->length(), 0.0, 0.0}};
+  const filter::Reference* reference = &candidates[0];
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const filter::Reference& candidate : candidates) {
+    filter::JerkFilter trial = filter_;
+    const double jerk = trial.step(candidate, bounds).jerk;
+    if (jerk < smallest) {
+      smallest = jerk;
+      reference = &candidate;
+    }
+  }
+  const filter::Sample sample = filter_.step(*reference, bounds);
   unsigned flags = static_cast<unsigned>(status);
   if (recovering_) flags |= static_cast<unsigned>(BoundsStatus::recovering);
   return {{sample.state.x, sample.state.dx, sample.state.ddx, sample.jerk}, bounds, flags};

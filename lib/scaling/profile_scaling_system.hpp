@@ -1,25 +1,27 @@
 #pragma once
 // The profile method of the Trajectory Scaling System (thesis Fig. 2.1; docs/tss.md): between
-// the time law u_d(t) and the path f(u). Its bounds follow the commanded motion u, u', u'' (noise-free), never the
-// estimates, so they do not pick up sensor noise.
+// the time law u_d(t) and the path f(u). Its bounds follow the commanded motion u, u', u''
+// (noise-free), never the estimates, so they do not pick up sensor noise; the path's speed limits
+// reach the filter through its reference, not through moving bounds (the ch.1 filter keeps
+// constant bounds exactly and follows a bound that moves every sample poorly).
 //
 // Once per path (and again when the limits change): the controller's model along the path
-// (path_dynamics.hpp) and the speed profile (speed_profile.hpp): the largest u' from which the
-// rest of the path can be braked to rest at the acceleration level.
+// (path_dynamics.hpp), the speed profile (speed_profile.hpp: the largest u' from which the rest of
+// the path can be braked to rest at the acceleration level) and, on its nodes, a target speed: the
+// largest speed from which a jerk-limited brake stays under the profile.
 // Every control period, at the filter's current (u, u', u''):
-//   1. the joint limits in force, less the feedback reserve on torque and torque rate (the IDC's
-//      feedback K_P e + K_D e' is not modelled: it takes its share of the limit), become the
-//      intervals R, S, U of u', u'', u''' at that state (bounds_estimator.hpp, with the torque
-//      from the table);
-//   2. R+: the largest speed from which a jerk-limited brake stays under the speed profile and
-//      the closing speed that keeps u behind u_d, held while the full S-, U- can still brake from
-//      it (the filter keeps constant bounds exactly, moving ones poorly); S+ also at the speed
-//      where a positive u'' would be back at zero (the speed still rises meanwhile);
-//   3. one-step anticipation: the filter's step is tried on a copy; if the state it leads to lies
+//   1. the joint limits in force, less the feedback reserve and the measured disturbance on the
+//      torque (the IDC's feedback is not modelled: it takes its share of the limit), become the
+//      intervals R, S, U of u', u'', u''' at that state (bounds_estimator.hpp, torque from the
+//      table); R+ is the joint velocity limit, S+ is also taken where a positive u'' would be back
+//      at zero (the speed still rises meanwhile);
+//   2. one-step anticipation: the filter's step is tried on a copy; if the state it leads to lies
 //      outside the intervals of that state, R+ and S are narrowed to them (never past the
 //      current state) and the step is tried again, at most twice;
-//   4. the ch.1 jerk filter steps u toward (u_d, u_d', u_d'') under those bounds.
-// u = u_d whenever u_d is feasible; otherwise the best feasible approximation, and delays are
+//   3. three references are tried on copies of the filter: u_d, a speed reference (a ramp at the
+//      target speed placed so that the filter's fastest change of speed lands on it) and rest at
+//      u_f; the one asking for the smallest jerk is stepped.
+// u = u_d whenever u_d is feasible; otherwise u follows the target speed, and delays are
 // recovered as fast as the bounds allow (thesis §2.1). R- = 0: u never goes back.
 // After the limits change so that the current motion breaks them, the samples until the state
 // is inside its intervals again are a declared recovery (BoundsStatus::recovering).
@@ -27,6 +29,8 @@
 // Pure computation: the dynamics come through DynamicsModel, so no MuJoCo here.
 
 #include <functional>
+#include <utility>
+#include <vector>
 #include <memory>
 
 #include "filter/jerk_filter.hpp"
@@ -49,7 +53,7 @@ namespace tss::scaling {
 // torque of the commanded motion, low-passed with the time constant `disturbance_time` [s].
 struct FeedbackReserve {
   Eigen::VectorXd torque, torque_rate;
-  double disturbance_time = 0.01;
+  double disturbance_time = 0.003;
 };
 
 class ProfileScalingSystem final : public path::ParameterSource {
@@ -70,13 +74,15 @@ class ProfileScalingSystem final : public path::ParameterSource {
   void narrow_torque_limits();
   // Step 1 at a state: the estimator's intervals with the torque of the table.
   BoundsEstimate intervals_at(double u, double du, double ddu);
-  // Steps 1-2 at the filter's current state.
-  filter::Bounds bounds_now(const path::SourceInput& input, const filter::State& now);
+  // Step 1 at the filter's current state (and the target speed there).
+  filter::Bounds bounds_now(const filter::State& now);
   // The largest speed from which a jerk-limited brake with `share` of the current S-, U-
   // stays under the profile.
   double profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds, double share) const;
-  // The closing-speed cap on R+ that keeps u behind u_d.
-  double catch_up_speed(const path::SourceInput& input, double u, const filter::Bounds& bounds, double share) const;
+  // target_x_ and target_ddu_ interpolated at u: (speed, acceleration).
+  std::pair<double, double> target_at(double u) const;
+  // The reference that makes the filter change its speed to target_speed_.
+  filter::Reference speed_reference(const filter::State& now, const filter::Bounds& bounds);
 
   std::shared_ptr<const path::Path> path_;
   LimitSchedule limits_;
@@ -93,8 +99,12 @@ class ProfileScalingSystem final : public path::ParameterSource {
   TorqueAlongPath torque_;
   BoundsStatus status_ = BoundsStatus::ok;  // of the last period, reported in next()
   bool recovering_ = false;
-  double held_speed_ = 0;  // R+ handed to the filter, held between updates [u/s]
-  static constexpr double kHoldMargin = 0.1;
+  double target_speed_ = 0;    // of the speed reference [u/s]
+  double target_ddu_now_ = 0;  // its acceleration along the path at the current u [u/s^2]
+  // The speed reference's target on the nodes: u'^2 [u^2/s^2] and u'' along it [u/s^2].
+  std::vector<double> target_x_, target_ddu_;
+  // Share of the current S-, U- that the brake in the target speed assumes.
+  static constexpr double kBrakeShare = 0.8;
   // The torque the loop commanded beyond the model of the commanded motion (friction, model
   // error, the slow part of the feedback), low-passed so that the noise is not followed [N m].
   Eigen::VectorXd disturbance_;

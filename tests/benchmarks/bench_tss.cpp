@@ -48,7 +48,23 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
   state.SetLabel(std::to_string(s.dof()) + " joints");
 }
 
+// Start-up work of a TSS (for the profile method: the feedback share measured over 2000
+// periods, the model tabulated along the path, the speed profile and the target speeds).
+void tss_start(benchmark::State& state, const char* scenario_name, tss::scaling::ScalingMethod method) {
+  const std::filesystem::path file =
+      std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (std::string(scenario_name) + ".yaml");
+  auto s = tss::scenario::read_manipulator_scenario(tss::scenario::load_yaml_file(file), file);
+  s.scaling_settings.method = method;
+  for (auto _ : state) benchmark::DoNotOptimize(tss::simulation::make_trajectory_scaling(s));
+  state.SetLabel(std::to_string(s.dof()) + " joints, " + std::to_string(s.scaling_settings.profile_intervals) +
+                 " intervals");
+}
+
 using tss::scaling::ScalingMethod;
+BENCHMARK_CAPTURE(tss_start, puma560_profile, "puma560-cyclic-scaled", ScalingMethod::profile)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tss_start, iiwa7_profile, "iiwa7-cyclic-scaled", ScalingMethod::profile)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(tss_period, planar2, "planar2-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(tss_period, puma560, "puma560-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(tss_period, iiwa7, "iiwa7-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
