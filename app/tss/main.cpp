@@ -1,4 +1,4 @@
-// The `tss` command (DESIGN.md §8): parses the command line and calls the library.
+// The `tss` command (docs/contracts.md#command-line): parses the command line and calls the library.
 // Exit status: 0 success, 1 a comparison or check failed, 2 bad input or usage.
 
 #include <algorithm>

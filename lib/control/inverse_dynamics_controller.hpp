@@ -1,5 +1,5 @@
 #pragma once
-// Inverse dynamics (computed torque) controller, DESIGN.md §5:
+// Inverse dynamics (computed torque) controller, docs/manipulator.md#inverse-dynamics-controller:
 //   tau = sat( M^(q^) (q''_d + K_D (q'_d - q^') + K_P (q_d - q^)) + h^(q^, q^') )
 // M^ is the joint-space inertia (with motor armature), h^ the bias torque: Coriolis,
 // centrifugal and gravity terms (mj_rne without acceleration) plus the model's viscous joint

@@ -1,5 +1,5 @@
 #pragma once
-// Regression comparison of two traces (DESIGN.md §7, §8 `tss compare`): which columns and rows
+// Regression comparison of two traces (docs/contracts.md#outputs, docs/contracts.md#command-line `tss compare`): which columns and rows
 // differ beyond a tolerance, and where the first divergence is. Columns are matched by name,
 // rows by index; a different column set or row count is a structural difference, not an error.
 

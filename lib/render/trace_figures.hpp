@@ -1,5 +1,5 @@
 #pragma once
-// Figures of trace files (DESIGN.md §7 column names), e.g. the thesis' Fig. 1.17 layout for
+// Figures of trace files (column names of docs/contracts.md#filter-trace-columns and #manipulator-trace-columns), e.g. the thesis' Fig. 1.17 layout for
 // filter scenarios.
 
 #include <map>

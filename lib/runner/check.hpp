@@ -1,5 +1,5 @@
 #pragma once
-// Regression check (DESIGN.md §8 `tss check`): every scenario under scenarios/ is run and its
+// Regression check (docs/contracts.md#command-line `tss check`): every scenario under scenarios/ is run and its
 // trace compared with its golden trace in results/golden/<name>.csv.
 //
 // Goldens keep every k-th row (k chosen so a golden holds at most max_golden_rows rows, row 0

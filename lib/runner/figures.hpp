@@ -1,5 +1,5 @@
 #pragma once
-// `tss figures` (DESIGN.md §9): regenerates the thesis' figures and the timing claim from the
+// `tss figures` (docs/contracts.md#figures): regenerates the thesis' figures and the timing claim from the
 // scenarios, on this machine.
 //
 // Figures (PNG, name = file name without extension):

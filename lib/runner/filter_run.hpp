@@ -1,6 +1,6 @@
 #pragma once
 // Runs a scenario of kind "filter": every listed filter on the same reference and bounds,
-// sample by sample, into the trace of DESIGN.md §7 and a summary of what happened.
+// sample by sample, into the trace of docs/contracts.md#filter-trace-columns and a summary of what happened.
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // Entry points behind the `tss` command: load a scenario of any kind, run it, write its
-// outputs (DESIGN.md §7) whole or not at all.
+// outputs (docs/contracts.md#outputs) whole or not at all.
 
 #include <filesystem>
 #include <stdexcept>

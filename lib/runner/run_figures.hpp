@@ -1,5 +1,5 @@
 #pragma once
-// Figures and video of a run (`tss run --plots --video`, DESIGN.md §7), drawn from its trace.
+// Figures and video of a run (`tss run --plots --video`, docs/contracts.md#outputs), drawn from its trace.
 //
 // Filter runs: filter.png, the four panels x, dx/dt, d2x/dt2, jerk of every filter with the
 // reference and bounds; video.mp4, the same panels growing over time.

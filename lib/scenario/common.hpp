@@ -1,5 +1,5 @@
 #pragma once
-// Keys every scenario has (DESIGN.md §6): kind, name, sample_time, duration.
+// Keys every scenario has (docs/contracts.md#common-keys): kind, name, sample_time, duration.
 
 #include <string>
 

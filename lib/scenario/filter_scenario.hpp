@@ -1,5 +1,5 @@
 #pragma once
-// Scenarios of kind "filter" (DESIGN.md §6): a reference of piecewise parabolas or a sampled
+// Scenarios of kind "filter" (docs/contracts.md#kind-filter): a reference of piecewise parabolas or a sampled
 // signal, a schedule of bounds, and the filters to run on that same input.
 
 #include <filesystem>

@@ -1,8 +1,8 @@
 #pragma once
-// Scenarios of kind "manipulator" (DESIGN.md §6, thesis ch.2): a MuJoCo model, the control
+// Scenarios of kind "manipulator" (docs/contracts.md#kind-manipulator, thesis ch.2): a MuJoCo model, the control
 // period and physics substeps, the position sensor, the Kalman estimator, the inverse dynamics
 // controller, a joint-space path with its time law, the per-joint limits, and whether the TSS
-// scales the time law. Keys are documented in docs-manipulator-keys.md. Reading loads and checks
+// scales the time law. Keys are documented in docs/contracts.md#kind-manipulator. Reading loads and checks
 // the model; every error is an io::InputError naming file, line and key.
 
 #include <filesystem>

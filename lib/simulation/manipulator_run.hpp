@@ -1,6 +1,6 @@
 #pragma once
 // A whole manipulator scenario run: the closed loop stepped over [0, duration], recorded as a
-// trace with the manipulator columns of DESIGN.md §7, and a summary.
+// trace with the manipulator columns of docs/contracts.md#manipulator-trace-columns, and a summary.
 //
 // Trace columns: t, u_d, u, du, ddu, dddu, du_min, du_max, ddu_min, ddu_max, dddu_min,
 // dddu_max, then for each joint i = 1..N: q_des.i, q.i, q_est.i, dq_des.i, dq.i, dq_est.i,

@@ -1,4 +1,4 @@
-// The `tss` command end to end (DESIGN.md §6–§8): exit statuses, error messages naming file,
+// The `tss` command end to end (docs/contracts.md#scenario-files, #outputs, #command-line, #exit-status): exit statuses, error messages naming file,
 // line and key, no output left behind on bad input, outputs with the contracted columns.
 
 #include <sys/wait.h>
@@ -129,7 +129,7 @@ TEST_F(CliTest, SameScenarioTwiceGivesByteIdenticalTraces) {
   EXPECT_EQ(read(dir_ / "a" / "trace.csv"), read(dir_ / "b" / "trace.csv"));
 }
 
-// Each bad input of DESIGN.md §6: exit 2, a message naming file, line and key, and no output.
+// Each bad input of docs/contracts.md#scenario-files: exit 2, a message naming file, line and key, and no output.
 TEST_F(CliTest, BadScenariosFailWithFileLineAndKeyAndLeaveNoOutput) {
   struct Bad {
     std::string text;

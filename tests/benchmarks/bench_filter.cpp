@@ -1,4 +1,4 @@
-// Cost of one filter step (DESIGN.md §2 property 8) on the inputs of the ch.1 test case:
+// Cost of one filter step (docs/filter.md#required-properties, property 8) on the inputs of the ch.1 test case:
 // the proposed filter and the ZM2002 baseline in the same run, on the same sample sequence.
 
 #include <memory>

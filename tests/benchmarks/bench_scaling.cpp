@@ -1,4 +1,4 @@
-// Cost of the TSS bounds estimator per control period (DESIGN.md §4): estimate() alone, and
+// Cost of the TSS bounds estimator per control period (docs/manipulator.md#trajectory-scaling-reactive-method): estimate() alone, and
 // TorqueAlongPathBuilder::build() + estimate() with a hand-written model (the 2-link arm
 // for 2 joints, a synthetic SPD model for 6; a MuJoCo model costs more per evaluation).
 // The states cycle through 256 precomputed samples of a curved path at varying speeds, so

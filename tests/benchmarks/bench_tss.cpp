@@ -1,4 +1,4 @@
-// Cost of the Trajectory Scaling System per control period (DESIGN.md §4): bounds estimator,
+// Cost of the Trajectory Scaling System per control period (docs/manipulator.md#trajectory-scaling-reactive-method): bounds estimator,
 // torque along the path through the controller's MuJoCo model, look-ahead, and the ch.1 filter,
 // for the 2-joint planar arm and the 6-joint PUMA 560, on their cyclic scenarios. The estimated
 // state handed in each period is the desired motion at u_d (a perfectly tracking arm).

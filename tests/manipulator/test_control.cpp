@@ -1,4 +1,4 @@
-// The inverse dynamics controller: the law of DESIGN.md §5 on its own model, saturation, the
+// The inverse dynamics controller: the law of docs/manipulator.md#inverse-dynamics-controller on its own model, saturation, the
 // mass-scale model error, and the torque written along the path (tau = a u'' + b).
 
 #include <Eigen/Eigenvalues>

@@ -12,7 +12,7 @@
 namespace tss::render {
 namespace {
 
-// A filter-scenario trace (DESIGN.md §7 columns) with two filters and a bound change.
+// A filter-scenario trace (docs/contracts.md#filter-trace-columns) with two filters and a bound change.
 io::Trace filter_trace() {
   std::vector<std::string> columns = {"t", "r", "dr", "ddr", "dx_min", "dx_max", "ddx_min",
                                       "ddx_max", "dddx_min", "dddx_max"};

@@ -16,7 +16,7 @@ namespace {
 
 using test::fails_at;
 
-// The example of DESIGN.md §6 with a non-zero initial state.
+// The example of docs/contracts.md#kind-filter with a non-zero initial state.
 const std::string kValid =
     "kind: filter\n"
     "name: test-case\n"

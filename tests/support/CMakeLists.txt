@@ -1,4 +1,4 @@
-# The optimality oracle (DESIGN.md §2): minimum samples to reach a reference, by GLPK LPs.
+# The optimality oracle (docs/filter.md#optimality-oracle): minimum samples to reach a reference, by GLPK LPs.
 # Include it as "support/oracle.hpp".
 find_library(GLPK_LIBRARY glpk REQUIRED)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)

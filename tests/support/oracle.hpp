@@ -1,5 +1,5 @@
 #pragma once
-// Optimality oracle for the jerk-limited filters (tests only; DESIGN.md §2, "The optimality
+// Optimality oracle for the jerk-limited filters (tests only; docs/filter.md#optimality-oracle, "The optimality
 // oracle"). It answers: from a start state, in how few samples can the discrete triple
 // integrator with zero-order-hold jerk land exactly on a parabolic reference and stay within
 // the bounds on the way? Each question is a linear feasibility program solved with GLPK.

@@ -12,7 +12,7 @@
 namespace tss::oracle {
 namespace {
 
-constexpr double kT = 0.01;  // DESIGN.md §2: 10 ms keeps the LPs small
+constexpr double kT = 0.01;  // docs/filter.md#optimality-oracle: 10 ms keeps the LPs small
 
 // Time to go from rest to velocity V (or back) as fast as possible with acceleration bound A
 // and jerk bound J: a trapezoidal acceleration if A is reached, a triangular one otherwise.
