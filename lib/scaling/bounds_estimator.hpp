@@ -1,5 +1,5 @@
 #pragma once
-// The bounds estimator of the Trajectory Scaling System (thesis Fig. 2.1, DESIGN.md §4):
+// The bounds estimator of the Trajectory Scaling System (thesis Fig. 2.1, docs/manipulator.md#trajectory-scaling-reactive-method):
 // turns the joint limits into bounds R-, R+ on u', S-, S+ on u'' and U-, U+ on u''' at the
 // current state (u, u', u''), for the scaling filter.
 //

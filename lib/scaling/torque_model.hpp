@@ -1,7 +1,7 @@
 #pragma once
-// The inverse-dynamics controller's torque written along the path (DESIGN.md §4).
+// The inverse-dynamics controller's torque written along the path (docs/manipulator.md#trajectory-scaling-reactive-method).
 //
-// The controller (DESIGN.md §5) applies
+// The controller (docs/manipulator.md#inverse-dynamics-controller) applies
 //   tau = M(q^) (q''_d + v) + h(q^, q'^),   v = K_D (q'_d - q'^) + K_P (q_d - q^),
 // on the estimated state (q^, q'^, q''^), with q''_d = f'' u'^2 + f' u'' (thesis 2.9). So
 //   tau     = a u''  + b,        a = M(q^) f',   b = M(q^) (f'' u'^2 + v) + h(q^, q'^).

@@ -1,5 +1,6 @@
 #pragma once
-// The Trajectory Scaling System (thesis Fig. 2.1, DESIGN.md §1, §4): between the time law
+// The Trajectory Scaling System (thesis Fig. 2.1, docs/architecture.md#one-control-period,
+// docs/manipulator.md#trajectory-scaling-reactive-method): between the time law
 // u_d(t) and the path f(u). Every control period it
 //   1. evaluates the path at the filter's current u,
 //   2. writes the controller's torque along the path (torque_model.hpp) at the estimated state,

@@ -46,7 +46,7 @@ BoundsOptions default_options() {
   return o;
 }
 
-// What the filter accepts (DESIGN.md §2 and filter/types.hpp), plus R- = 0.
+// What the filter accepts (docs/filter.md#problem and filter/types.hpp), plus R- = 0.
 void expect_valid_for_filter(const filter::Bounds& b) {
   EXPECT_EQ(b.dx_min, 0);
   EXPECT_GE(b.dx_max, 0);

@@ -1,4 +1,4 @@
-// The Trajectory Scaling System on the simulated arms (DESIGN.md §4): every pair of scenarios
+// The Trajectory Scaling System on the simulated arms (docs/manipulator.md#trajectory-scaling-reactive-method): every pair of scenarios
 // scenarios/manipulator/<case>-noscale.yaml / <case>-scaled.yaml is run, and every sample of the
 // scaled run is checked: each joint limit (velocity, acceleration and jerk of the desired motion,
 // commanded torque and its rate) holds within the tolerances below, u follows the path and only
