@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <cstdio>
-#include <cstdlib>
 
 #include "filter/stopping.hpp"
 
@@ -199,13 +197,22 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
     const BoundsEstimate later = intervals_at(u_later, du_later, 0.0);
     bounds.ddx_max = std::max(0.0, std::min(bounds.ddx_max, later.bounds.ddx_max));
   }
-  // The speed the path allows from here (the profile, with the jerk-limited brake) and the
-  // closing speed that keeps u behind u_d: the target of the speed reference (next()).
+  // The speed the path allows from here (the profile, with the jerk-limited brake): the target
+  // of the speed reference (next()).
   const auto [speed, acceleration] = target_at(u);
-  // The profile was made for the limits less the reserve; the measured disturbance moves the
-  // torque limits since, so the estimator's high-speed cap at this state caps the target too.
   target_speed_ = std::min({estimate.velocity_bound, estimate.speed_cap, speed});
   target_ddu_now_ = acceleration;
+  // The profile was made for the limits less the reserve; the measured disturbance has moved the
+  // torque limits since. The estimator's high-speed cap at points ahead, within the distance a
+  // jerk-limited brake at half the current S-, U- needs, caps the target through that brake.
+  const double a = -bounds.ddx_min / 2, j = -bounds.dddx_min / 2;
+  const double reach = du * du / (2 * a) + du * a / (2 * j);
+  for (int k = 1; k <= kAheadPoints; ++k) {
+    const double d = reach * k / kAheadPoints;
+    // Anchored at the current speed: the speed model holds the damping's share there.
+    const double cap = intervals_at(std::min(path_->length(), u + d), du, 0.0).speed_cap;
+    target_speed_ = std::min(target_speed_, std::sqrt(cap * cap + 2 * a * d));
+  }
   return bounds;
 }
 

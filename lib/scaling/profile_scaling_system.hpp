@@ -105,6 +105,8 @@ class ProfileScalingSystem final : public path::ParameterSource {
   std::vector<double> target_x_, target_ddu_;
   // Share of the current S-, U- that the brake in the target speed assumes.
   static constexpr double kBrakeShare = 0.8;
+  // Points ahead at which the high-speed cap with the measured disturbance is checked.
+  static constexpr int kAheadPoints = 4;
   // The torque the loop commanded beyond the model of the commanded motion (friction, model
   // error, the slow part of the feedback), low-passed so that the noise is not followed [N m].
   Eigen::VectorXd disturbance_;
