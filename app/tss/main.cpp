@@ -1,5 +1,6 @@
 // The `tss` command (DESIGN.md §8): parses the command line and calls the library.
-// Exit status: 0 success, 1 a comparison or check failed, 2 bad input or usage.
+// Exit status: 0 success, 1 a comparison or check failed, 2 bad input or usage, 130/143 stopped
+// by SIGINT/SIGTERM.
 
 #include <algorithm>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "io/input_error.hpp"
+#include "io/interrupt.hpp"
 #include "io/trace_compare.hpp"
 #include "runner/check.hpp"
 #include "runner/figures.hpp"
@@ -241,9 +243,20 @@ int tss_main(int argc, char** argv) {
 }  // namespace
 
 // Nothing escapes: whatever a subcommand throws ends as a message and exit status 2.
+// SIGINT and SIGTERM stop a run cleanly (no file left): exit status 128 + signal (130, 143).
 int main(int argc, char** argv) {
+  tss::io::install_interrupt_handlers();
   try {
-    return tss_main(argc, argv);
+    const int status = tss_main(argc, argv);
+    // A failure caused by the signal (e.g. ffmpeg stopped by the terminal's SIGINT) counts as it.
+    if (const int signal = tss::io::interrupt_signal(); signal != 0 && status != kSuccess) {
+      std::fprintf(stderr, "tss: %s\n", tss::io::Interrupted(signal).what());
+      return 128 + signal;
+    }
+    return status;
+  } catch (const tss::io::Interrupted& stopped) {
+    std::fprintf(stderr, "tss: %s\n", stopped.what());
+    return 128 + stopped.signal();
   } catch (const std::bad_alloc&) {
     std::fputs("tss: error: out of memory\n", stderr);
   } catch (const std::exception& error) {

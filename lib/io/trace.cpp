@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "io/atomic_file.hpp"
+#include "io/csv_writer.hpp"
 #include "io/input_error.hpp"
 
 namespace tss::io {
@@ -59,11 +60,14 @@ void write_trace_csv(const Trace& trace, const std::filesystem::path& path, int 
     std::fputs(trace.columns()[c].c_str(), out);
     std::fputc(c + 1 < trace.column_count() ? ',' : '\n', out);
   }
+  std::vector<char> line(trace.column_count() * (kMaxNumberChars + 1) + 1);
   for (std::size_t r = 0; r < trace.row_count(); ++r) {
+    char* end = line.data();
     for (std::size_t c = 0; c < trace.column_count(); ++c) {
-      std::fprintf(out, "%.*g", significant_digits, trace.at(r, c));
-      std::fputc(c + 1 < trace.column_count() ? ',' : '\n', out);
+      end = format_csv_number(end, trace.at(r, c), significant_digits);
+      *end++ = c + 1 < trace.column_count() ? ',' : '\n';
     }
+    std::fwrite(line.data(), 1, static_cast<std::size_t>(end - line.data()), out);
   }
   if (std::ferror(out)) throw std::runtime_error("write failed on " + path.string());
   file.commit();

@@ -1,5 +1,7 @@
 #include "render/video_writer.hpp"
 
+#include "io/interrupt.hpp"
+
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
@@ -109,6 +111,7 @@ void VideoWriter::write(const Image& frame) {
                                 std::to_string(width_) + "x" + std::to_string(height_));
   }
   if (pipe_ < 0) throw std::runtime_error("VideoWriter: write after finish");
+  io::throw_if_interrupted();  // SIGINT/SIGTERM: unwinding stops ffmpeg and removes its file
   const std::uint8_t* data = frame.data();
   std::size_t left = frame.size_bytes();
   while (left > 0) {

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "io/input_error.hpp"
+#include "io/interrupt.hpp"
 #include "render/progress_bar.hpp"
 #include "runner/run.hpp"
 #include "scenario/yaml_map.hpp"
@@ -33,6 +34,8 @@ CheckEntry check_one(const std::filesystem::path& file, const std::string& name,
   try {
     run = run_scenario(file);
   } catch (const OutputError&) {
+    throw;
+  } catch (const io::Interrupted&) {
     throw;
   } catch (const std::exception& error) {  // InputError, or anything else the run threw
     entry.outcome = CheckEntry::Outcome::invalid;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "filter/factory.hpp"
+#include "io/interrupt.hpp"
 #include "io/json.hpp"
 
 namespace tss::runner {
@@ -18,91 +19,123 @@ bool within_relative(double value, double target, double tolerance) {
   return std::abs(value - target) <= tolerance * std::max(1.0, std::abs(target));
 }
 
-// Time from the start of window [first, last) until the condition holds on every later row.
-double time_to_stay(const io::Trace& trace, std::size_t first, std::size_t last,
-                    const auto& holds) {
-  std::size_t since = last;
-  for (std::size_t k = last; k-- > first;) {
-    if (!holds(k)) break;
-    since = k;
-  }
-  if (since == last) return -1;
-  return trace.at(since, 0) - trace.at(first, 0);
+}  // namespace
+
+FilterSummaryAccumulator::FilterSummaryAccumulator(const std::vector<std::string>& columns,
+                                                   const std::string& filter, std::vector<double> breakpoints)
+    : breakpoints_(std::move(breakpoints)) {
+  summary_.name = filter;
+  const io::Trace names(columns);
+  x_ = names.column_index(filter + ".x");
+  dx_ = names.column_index(filter + ".dx");
+  ddx_ = names.column_index(filter + ".ddx");
+  jerk_ = names.column_index(filter + ".dddx");
+  r_ = names.column_index("r");
+  dr_ = names.column_index("dr");
+  ddr_ = names.column_index("ddr");
+  for (int i = 0; i < 6; ++i) bound_[i] = names.column_index(kBoundColumns[i]);
 }
 
-}  // namespace
+void FilterSummaryAccumulator::add(std::span<const double> row) {
+  // A state is judged against the bounds in force when the jerk that produced it was chosen:
+  // the previous row's (the first row's own).
+  if (first_row_) {
+    for (int i = 0; i < 6; ++i) made_[i] = row[bound_[i]];
+    first_row_ = false;
+  }
+  BoundViolations& v = summary_.violations;
+  v.dx_min = std::max(v.dx_min, made_[0] - row[dx_]);
+  v.dx_max = std::max(v.dx_max, row[dx_] - made_[1]);
+  v.ddx_min = std::max(v.ddx_min, made_[2] - row[ddx_]);
+  v.ddx_max = std::max(v.ddx_max, row[ddx_] - made_[3]);
+  v.dddx_min = std::max(v.dddx_min, row[bound_[4]] - row[jerk_]);
+  v.dddx_max = std::max(v.dddx_max, row[jerk_] - row[bound_[5]]);
+  for (int i = 0; i < 6; ++i) made_[i] = row[bound_[i]];
+  const double u = row[jerk_];
+  if (u != 0) {
+    const double sign = u > 0 ? 1 : -1;
+    if (last_jerk_sign_ != 0 && sign != last_jerk_sign_) ++summary_.jerk_sign_changes;
+    last_jerk_sign_ = sign;
+  }
+
+  // The segment of breakpoint i holds the rows with t >= breakpoints[i] - 1e-9 up to the next.
+  const double t = row[0];
+  while (window_ + 1 < static_cast<long>(breakpoints_.size()) &&
+         t >= breakpoints_[static_cast<std::size_t>(window_ + 1)] - 1e-9) {
+    close_window();
+    ++window_;
+  }
+  if (window_ < 0) return;
+  if (!window_has_rows_) {
+    window_has_rows_ = true;
+    window_first_t_ = t;
+    settle_ = {};
+    exact_ = {};
+  }
+  settle_.add(within_relative(row[x_], row[r_], 1e-6), t);
+  exact_.add(within_relative(row[x_], row[r_], 1e-9) && within_relative(row[dx_], row[dr_], 1e-9) &&
+                 within_relative(row[ddx_], row[ddr_], 1e-9),
+             t);
+}
+
+void FilterSummaryAccumulator::close_window() {
+  if (window_ < 0 || !window_has_rows_) return;
+  BreakpointReach reach{breakpoints_[static_cast<std::size_t>(window_)], -1, -1};
+  if (settle_.holding) reach.settle_time = settle_.since - window_first_t_;
+  if (exact_.holding) reach.exact_time = exact_.since - window_first_t_;
+  summary_.reach.push_back(reach);
+  window_has_rows_ = false;
+}
+
+FilterSummary FilterSummaryAccumulator::finish() {
+  close_window();
+  return summary_;
+}
 
 FilterSummary summarize_filter_trace(const io::Trace& trace, const std::string& filter,
                                      const std::vector<double>& breakpoints) {
-  FilterSummary summary;
-  summary.name = filter;
-  const std::size_t x = trace.column_index(filter + ".x");
-  const std::size_t dx = trace.column_index(filter + ".dx");
-  const std::size_t ddx = trace.column_index(filter + ".ddx");
-  const std::size_t jerk = trace.column_index(filter + ".dddx");
-  const std::size_t r = trace.column_index("r"), dr = trace.column_index("dr"),
-                    ddr = trace.column_index("ddr");
-  std::size_t bound[6];
-  for (int i = 0; i < 6; ++i) bound[i] = trace.column_index(kBoundColumns[i]);
-
-  BoundViolations& v = summary.violations;
-  double last_jerk_sign = 0;
+  FilterSummaryAccumulator accumulator(trace.columns(), filter, breakpoints);
+  std::vector<double> row(trace.column_count());
   for (std::size_t k = 0; k < trace.row_count(); ++k) {
-    // A state is judged against the bounds in force when the jerk that produced it was chosen.
-    const std::size_t made = k == 0 ? 0 : k - 1;
-    v.dx_min = std::max(v.dx_min, trace.at(made, bound[0]) - trace.at(k, dx));
-    v.dx_max = std::max(v.dx_max, trace.at(k, dx) - trace.at(made, bound[1]));
-    v.ddx_min = std::max(v.ddx_min, trace.at(made, bound[2]) - trace.at(k, ddx));
-    v.ddx_max = std::max(v.ddx_max, trace.at(k, ddx) - trace.at(made, bound[3]));
-    v.dddx_min = std::max(v.dddx_min, trace.at(k, bound[4]) - trace.at(k, jerk));
-    v.dddx_max = std::max(v.dddx_max, trace.at(k, jerk) - trace.at(k, bound[5]));
-    const double u = trace.at(k, jerk);
-    if (u != 0) {
-      const double sign = u > 0 ? 1 : -1;
-      if (last_jerk_sign != 0 && sign != last_jerk_sign) ++summary.jerk_sign_changes;
-      last_jerk_sign = sign;
-    }
+    for (std::size_t c = 0; c < row.size(); ++c) row[c] = trace.at(k, c);
+    accumulator.add(row);
   }
-
-  for (std::size_t i = 0; i < breakpoints.size(); ++i) {
-    const auto row_at = [&](double t) {
-      std::size_t k = 0;
-      while (k < trace.row_count() && trace.at(k, 0) < t - 1e-9) ++k;
-      return k;
-    };
-    const std::size_t first = row_at(breakpoints[i]);
-    const std::size_t last = i + 1 < breakpoints.size() ? row_at(breakpoints[i + 1]) : trace.row_count();
-    if (first >= last) continue;
-    BreakpointReach reach{breakpoints[i], -1, -1};
-    reach.settle_time = time_to_stay(trace, first, last, [&](std::size_t k) {
-      return within_relative(trace.at(k, x), trace.at(k, r), 1e-6);
-    });
-    reach.exact_time = time_to_stay(trace, first, last, [&](std::size_t k) {
-      return within_relative(trace.at(k, x), trace.at(k, r), 1e-9) &&
-             within_relative(trace.at(k, dx), trace.at(k, dr), 1e-9) &&
-             within_relative(trace.at(k, ddx), trace.at(k, ddr), 1e-9);
-    });
-    summary.reach.push_back(reach);
-  }
-  return summary;
+  return accumulator.finish();
 }
 
-FilterRun run_filter_scenario(const scenario::FilterScenario& s) {
-  const double T = s.header.sample_time;
-  const long samples = s.header.sample_count();
-  std::vector<std::unique_ptr<filter::TrajectoryFilter>> filters;
+std::vector<std::string> filter_trace_columns(const scenario::FilterScenario& s) {
   std::vector<std::string> columns{"t", "r", "dr", "ddr"};
   columns.insert(columns.end(), std::begin(kBoundColumns), std::end(kBoundColumns));
   for (const auto& name : s.filters) {
-    filters.push_back(filter::make_filter(name, T, s.initial));
     for (const char* suffix : {".x", ".dx", ".ddx", ".dddx"}) columns.push_back(name + suffix);
   }
+  return columns;
+}
 
-  FilterRun run{io::Trace(columns), {}};
-  run.trace.reserve_rows(static_cast<std::size_t>(samples));
+FilterRun run_filter_scenario(const scenario::FilterScenario& s) {
+  io::MemoryTraceSink sink;
+  FilterRun run = run_filter_scenario(s, sink);
+  run.trace = std::move(sink.trace());
+  return run;
+}
+
+FilterRun run_filter_scenario(const scenario::FilterScenario& s, io::TraceSink& sink) {
+  const double T = s.header.sample_time;
+  const long samples = s.header.sample_count();
+  std::vector<std::unique_ptr<filter::TrajectoryFilter>> filters;
+  for (const auto& name : s.filters) filters.push_back(filter::make_filter(name, T, s.initial));
+  const std::vector<std::string> columns = filter_trace_columns(s);
+  const std::vector<double> breakpoints = s.breakpoints();
+  std::vector<FilterSummaryAccumulator> summaries;
+  for (const auto& name : s.filters) summaries.emplace_back(columns, name, breakpoints);
+
+  FilterRun run;
+  run.samples = samples;
+  sink.begin(columns, static_cast<std::size_t>(samples));
   std::vector<double> row(columns.size());
   std::vector<double> total_ns(filters.size(), 0), max_ns(filters.size(), 0);
   for (long k = 0; k < samples; ++k) {
+    io::throw_if_interrupted();
     const double t = static_cast<double>(k) * T;
     const filter::Reference ref = s.reference_at(t);
     const filter::Bounds& b = s.bounds_at(t);
@@ -122,11 +155,12 @@ FilterRun run_filter_scenario(const scenario::FilterScenario& s) {
       row[c++] = out.state.ddx;
       row[c++] = out.jerk;
     }
-    run.trace.add_row(row);
+    sink.add_row(row);
+    for (auto& summary : summaries) summary.add(row);
   }
-  const std::vector<double> breakpoints = s.breakpoints();
+  sink.end();
   for (std::size_t f = 0; f < filters.size(); ++f) {
-    FilterSummary summary = summarize_filter_trace(run.trace, s.filters[f], breakpoints);
+    FilterSummary summary = summaries[f].finish();
     summary.mean_step_ns = total_ns[f] / static_cast<double>(samples);
     summary.max_step_ns = max_ns[f];
     run.filters.push_back(std::move(summary));
@@ -140,7 +174,7 @@ std::string filter_summary_json(const scenario::FilterScenario& s, const FilterR
       .value("name", s.header.name)
       .value("kind", std::string("filter"))
       .value("sample_time", s.header.sample_time)
-      .value("samples", static_cast<long>(run.trace.row_count()))
+      .value("samples", run.samples)
       .value("note", std::string("violations: largest excess over each bound (0: none); a state is judged "
                                  "against the bounds in force when the jerk producing it was chosen. "
                                  "settle_time: |x-r| within 1e-6 (relative) to the next breakpoint; "

@@ -5,7 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <span>
+
 #include "io/trace.hpp"
+#include "io/trace_sink.hpp"
 #include "scenario/filter_scenario.hpp"
 
 namespace tss::runner {
@@ -31,11 +34,52 @@ struct FilterSummary {
 };
 
 struct FilterRun {
-  io::Trace trace;
+  io::Trace trace;  // empty when the rows went to a sink
   std::vector<FilterSummary> filters;
+  long samples = 0;
 };
 
+// The trace in memory (FilterRun::trace).
 FilterRun run_filter_scenario(const scenario::FilterScenario& scenario);
+// The rows handed to sink as they are made (begin, add_row per sample, end); the summary is
+// accumulated on the way, so memory does not grow with the duration. Checks for SIGINT and
+// SIGTERM every sample (io::throw_if_interrupted).
+FilterRun run_filter_scenario(const scenario::FilterScenario& scenario, io::TraceSink& sink);
+
+// The trace columns of a filter scenario.
+std::vector<std::string> filter_trace_columns(const scenario::FilterScenario& scenario);
+
+// FilterSummary of filter F accumulated row by row (summarize_filter_trace feeds it a trace).
+class FilterSummaryAccumulator {
+ public:
+  FilterSummaryAccumulator(const std::vector<std::string>& columns, const std::string& filter,
+                           std::vector<double> breakpoints);
+  void add(std::span<const double> row);
+  FilterSummary finish();
+
+ private:
+  struct Stay {  // a condition holding on every row from `since` to the latest
+    bool holding = false;
+    double since = 0;
+    void add(bool holds, double t) {
+      if (!holds) holding = false;
+      else if (!holding) holding = true, since = t;
+    }
+  };
+  void close_window();
+
+  FilterSummary summary_;
+  std::size_t x_, dx_, ddx_, jerk_, r_, dr_, ddr_;
+  std::size_t bound_[6];
+  double made_[6] = {};  // the bounds of the previous row (in force when its jerk was chosen)
+  bool first_row_ = true;
+  double last_jerk_sign_ = 0;
+  std::vector<double> breakpoints_;
+  long window_ = -1;     // breakpoint whose segment the latest row is in, -1 before the first
+  bool window_has_rows_ = false;
+  double window_first_t_ = 0;
+  Stay settle_, exact_;
+};
 
 // summary.json contents for a filter run.
 std::string filter_summary_json(const scenario::FilterScenario& scenario, const FilterRun& run);

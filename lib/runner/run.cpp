@@ -2,13 +2,18 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string_view>
 #include <system_error>
 
 #include <unistd.h>
 
 #include "io/atomic_file.hpp"
+#include "io/csv_writer.hpp"
+#include "io/interrupt.hpp"
+#include "io/trace_sink.hpp"
 #include "runner/filter_run.hpp"
+#include "runner/output_folder.hpp"
 #include "runner/run_figures.hpp"
 #include "scenario/filter_scenario.hpp"
 #include "scenario/manipulator_scenario.hpp"
@@ -20,6 +25,9 @@ namespace tss::runner {
 
 namespace {
 
+// trace.csv's numbers: 17 significant digits (printf %.17g).
+constexpr int kTraceDigits = 17;
+
 // The kinds of scenario this build runs, and how to read the kind key.
 std::string read_kind(const scenario::YamlMap& root) {
   const std::string kind = root.text("kind");
@@ -29,24 +37,25 @@ std::string read_kind(const scenario::YamlMap& root) {
   return kind;
 }
 
-// A trace is held in memory until it is written; a run that would need more than this is
-// refused before it starts (at 1 ms, about 7 million samples of a two-filter run).
-constexpr double kMaxTraceBytes = 1024.0 * 1024 * 1024;
+// A trace streams to disk as it is made, so memory does not bound it; its size on disk does:
+// at most 1e9 numbers (samples x columns), about 24 GB of trace.csv, refused before the run.
+constexpr double kMaxTraceNumbers = 1e9;
+// Bytes of trace.csv per number, comma included, for the free-space check (a typical 17-digit
+// number with its exponent; shorter numbers only make the file smaller).
+constexpr double kBytesPerNumber = 24;
 
 void require_trace_fits(const scenario::YamlMap& root, const scenario::Header& header, std::size_t columns) {
   const double samples = static_cast<double>(header.sample_count());
-  const double bytes = samples * static_cast<double>(columns) * sizeof(double);
-  if (bytes > kMaxTraceBytes) {
-    char message[256];
+  const double numbers = samples * static_cast<double>(columns);
+  if (numbers > kMaxTraceNumbers) {
+    char message[320];
     std::snprintf(message, sizeof message,
-                  "%.0f samples x %zu columns need %.1f GB of trace memory, more than the %.0f GB limit; "
-                  "shorten the run or lengthen sample_time",
-                  samples, columns, bytes / 1e9, kMaxTraceBytes / (1024.0 * 1024 * 1024));
+                  "%.0f samples x %zu columns are %.3g numbers, more than the limit of 1e9 numbers in a trace "
+                  "(about %.0f GB of trace.csv); shorten the run or lengthen sample_time",
+                  samples, columns, numbers, kMaxTraceNumbers * kBytesPerNumber / 1e9);
     root.fail("duration", message);
   }
 }
-
-std::size_t filter_trace_columns(const scenario::FilterScenario& s) { return 10 + 4 * s.filters.size(); }
 
 std::size_t manipulator_columns(const scenario::ManipulatorScenario& s) {
   return simulation::manipulator_trace_columns(static_cast<long>(s.dof())).size();
@@ -68,48 +77,66 @@ bool on_path(const std::string& program) {
   }
 }
 
-std::filesystem::path prepare_output_dir(const RunOptions& options, const std::string& name) {
-  const std::filesystem::path dir =
-      options.output_dir.empty() ? std::filesystem::path("results") / "runs" / name : options.output_dir;
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir)) {
-    throw OutputError("cannot create output folder " + dir.string() + ": " +
-                      (error ? error.message() : "a file of that name exists"));
+// A scenario read and checked, not yet run.
+struct LoadedScenario {
+  std::string kind;
+  std::string name;
+  long samples = 0;
+  std::size_t columns = 0;
+  std::optional<scenario::FilterScenario> filter;
+  std::optional<scenario::ManipulatorScenario> manipulator;
+};
+
+LoadedScenario load_scenario(const std::filesystem::path& file) {
+  const scenario::YamlMap root = scenario::load_yaml_file(file);
+  LoadedScenario out;
+  out.kind = read_kind(root);
+  scenario::Header header;
+  if (out.kind == "manipulator") {
+    out.manipulator.emplace(scenario::read_manipulator_scenario(root, file));
+    header = out.manipulator->header;
+    out.columns = manipulator_columns(*out.manipulator);
+  } else {
+    out.filter.emplace(scenario::read_filter_scenario(root, file));
+    header = out.filter->header;
+    out.columns = filter_trace_columns(*out.filter).size();
   }
-  return dir;
+  require_trace_fits(root, header, out.columns);
+  out.name = header.name;
+  out.samples = header.sample_count();
+  return out;
 }
 
-template <typename Write>
-void write_output(RunReport& report, const std::string& file, const Write& write) {
-  const std::filesystem::path path = report.output_dir / file;
-  try {
-    write(path);
-  } catch (const std::runtime_error& error) {
-    throw OutputError(error.what());
+// Runs it, the rows going to sink; ScenarioRun::trace is left empty.
+ScenarioRun run_loaded(const LoadedScenario& loaded, io::TraceSink& sink) {
+  ScenarioRun out{loaded.kind, loaded.name, {}, {}};
+  out.samples = loaded.samples;
+  if (loaded.manipulator) {
+    const scenario::ManipulatorScenario& s = *loaded.manipulator;
+    const simulation::ManipulatorRunResult run =
+        simulation::run_manipulator(s, s.scaling ? simulation::make_trajectory_scaling(s) : nullptr, sink);
+    out.summary_json = simulation::manipulator_summary_json(run.summary);
+  } else {
+    const FilterRun run = run_filter_scenario(*loaded.filter, sink);
+    out.summary_json = filter_summary_json(*loaded.filter, run);
   }
-  report.files.push_back(path);
+  return out;
+}
+
+std::string megabytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f MB", bytes / 1e6);
+  return text;
 }
 
 }  // namespace
 
 ScenarioRun run_scenario(const std::filesystem::path& file) {
-  const scenario::YamlMap root = scenario::load_yaml_file(file);
-  const std::string kind = read_kind(root);
-  if (kind == "manipulator") {
-    const scenario::ManipulatorScenario s = scenario::read_manipulator_scenario(root, file);
-    require_trace_fits(root, s.header, manipulator_columns(s));
-    simulation::ManipulatorRunResult run = s.scaling ? simulation::run_manipulator(s, simulation::make_trajectory_scaling(s))
-                                                     : simulation::run_manipulator(s);
-    std::string summary = simulation::manipulator_summary_json(run.summary);
-    return {kind, s.header.name, std::move(run.trace), std::move(summary)};
-  }
-  const scenario::FilterScenario s = scenario::read_filter_scenario(root, file);
-  require_trace_fits(root, s.header, filter_trace_columns(s));
-  FilterRun run = run_filter_scenario(s);
-  // The summary reads the trace (its row count): make it before the trace is moved away.
-  std::string summary = filter_summary_json(s, run);
-  return {kind, s.header.name, std::move(run.trace), std::move(summary)};
+  const LoadedScenario loaded = load_scenario(file);
+  io::MemoryTraceSink sink;
+  ScenarioRun run = run_loaded(loaded, sink);
+  run.trace = std::move(sink.trace());
+  return run;
 }
 
 RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions& options) {
@@ -118,38 +145,57 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
                          "needs ffmpeg, which is not on PATH; install it (Debian: apt-get install ffmpeg) "
                          "or run without --video");
   }
-  const ScenarioRun run = run_scenario(file);
-  RunReport report{run.name, prepare_output_dir(options, run.name), {}};
-  write_output(report, "trace.csv", [&](const auto& path) { io::write_trace_csv(run.trace, path); });
-  write_output(report, "summary.json",
-               [&](const auto& path) { io::write_file_atomically(path, run.summary_json); });
-  if (options.plots) {
-    try {
-      for (const auto& path : write_run_plots(run, file, report.output_dir)) report.files.push_back(path);
-    } catch (const std::runtime_error& error) {
-      throw OutputError(error.what());
+  const LoadedScenario loaded = load_scenario(file);
+  const std::filesystem::path dir =
+      options.output_dir.empty() ? std::filesystem::path("results") / "runs" / loaded.name : options.output_dir;
+  OutputFolder folder(dir);  // locked; files go to its staging folder until commit()
+  const double needed = static_cast<double>(loaded.samples) * static_cast<double>(loaded.columns) * kBytesPerNumber;
+  const double free = folder.free_bytes();
+  if (needed > free) {
+    throw OutputError("trace.csv needs about " + megabytes(needed) + " (" + std::to_string(loaded.samples) +
+                      " samples x " + std::to_string(loaded.columns) + " columns), but only " + megabytes(free) +
+                      " are free where " + dir.string() + " goes");
+  }
+  RunReport report{loaded.name, dir, {}};
+  const std::filesystem::path& staging = folder.staging();
+  try {
+    ScenarioRun run;
+    {
+      io::CsvTraceWriter csv(staging / "trace.csv", kTraceDigits);
+      io::EnvelopeTraceSink envelope;  // what the figures are drawn from: bounded whatever the duration
+      io::TeeTraceSink both({&csv, &envelope});
+      const bool figures = options.plots || options.video;
+      run = run_loaded(loaded, figures ? static_cast<io::TraceSink&>(both) : csv);
+      if (figures) {
+        run.trace = std::move(envelope.trace());
+        run.decimated = envelope.decimated();
+      }
     }
+    report.files.push_back(dir / "trace.csv");
+    io::write_file_atomically(staging / "summary.json", run.summary_json);
+    report.files.push_back(dir / "summary.json");
+    if (options.plots) {
+      for (const auto& path : write_run_plots(run, file, staging)) report.files.push_back(dir / path.filename());
+    }
+    if (options.video) {
+      io::throw_if_interrupted();
+      report.files.push_back(dir / write_run_video(run, file, staging).filename());
+    }
+  } catch (const io::Interrupted&) {
+    throw;
+  } catch (const io::InputError&) {
+    throw;
+  } catch (const std::runtime_error& error) {
+    throw OutputError(error.what());
   }
-  if (options.video) {
-    write_output(report, "video.mp4", [&](const auto&) { write_run_video(run, file, report.output_dir); });
-  }
+  io::throw_if_interrupted();
+  folder.commit();
   return report;
 }
 
 std::string validate_scenario_file(const std::filesystem::path& file) {
-  const scenario::YamlMap root = scenario::load_yaml_file(file);
-  const std::string kind = read_kind(root);
-  scenario::Header header;
-  if (kind == "manipulator") {
-    const scenario::ManipulatorScenario s = scenario::read_manipulator_scenario(root, file);
-    require_trace_fits(root, s.header, manipulator_columns(s));
-    header = s.header;
-  } else {
-    const scenario::FilterScenario s = scenario::read_filter_scenario(root, file);
-    require_trace_fits(root, s.header, filter_trace_columns(s));
-    header = s.header;
-  }
-  return kind + " " + header.name + ": " + std::to_string(header.sample_count()) + " samples";
+  const LoadedScenario loaded = load_scenario(file);
+  return loaded.kind + " " + loaded.name + ": " + std::to_string(loaded.samples) + " samples";
 }
 
 }  // namespace tss::runner

@@ -17,12 +17,15 @@ struct RunOptions {
   bool video = false;
 };
 
-// What a run produced, before anything is written.
+// What a run produced. run_scenario holds the whole trace; tss run streams it to trace.csv
+// and keeps only what the figures need (a min/max envelope, decimated when long).
 struct ScenarioRun {
   std::string kind;
   std::string name;
   io::Trace trace;
   std::string summary_json;
+  long samples = 0;        // rows the run made (trace may hold fewer when decimated)
+  bool decimated = false;  // trace is an io::EnvelopeTraceSink envelope, not every row
 };
 
 struct RunReport {
@@ -36,11 +39,15 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Loads and runs a scenario in memory. Throws io::InputError for a bad scenario.
+// Loads and runs a scenario, the whole trace in memory (tss check, tests). Throws
+// io::InputError for a bad scenario.
 ScenarioRun run_scenario(const std::filesystem::path& scenario);
 
-// run_scenario, then writes trace.csv, summary.json (and figures) into the output folder.
-// Throws io::InputError before anything is written, OutputError if the folder is unwritable.
+// Loads the scenario, then runs it with trace.csv written as the rows are made, summary.json
+// and the figures into a staging folder that replaces the output folder at the end (see
+// OutputFolder: locked, complete or absent). Throws io::InputError before anything is written,
+// OutputError if the folder is unwritable, locked or the disk too small or full,
+// io::Interrupted on SIGINT/SIGTERM (nothing left behind).
 RunReport run_scenario_file(const std::filesystem::path& scenario, const RunOptions& options);
 
 // Loads and checks a scenario without running it; returns "kind name: N samples".

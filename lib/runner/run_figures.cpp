@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "io/interrupt.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/png.hpp"
 #include "render/run_video.hpp"
@@ -158,12 +159,16 @@ JointQuantityInfo joint_quantity_info(JointQuantity quantity) {
 }
 
 ManipulatorColumns::ManipulatorColumns(const io::Trace& trace,
-                                       const scenario::ManipulatorScenario& scenario)
+                                       const scenario::ManipulatorScenario& scenario, bool jerk_from_column)
     : columns_(trace), joints_(static_cast<long>(scenario.dof())) {
   const std::span<const double> t = columns_["t"];
   const std::size_t n = t.size();
   const double period = scenario.header.sample_time;
-  for (long j = 0; j < joints_; ++j) {
+  for (long j = 0; j < joints_ && jerk_from_column; ++j) {
+    const std::span<const double> dddq = columns_["dddq_des." + std::to_string(j + 1)];
+    jerk_.emplace_back(dddq.begin(), dddq.end());
+  }
+  for (long j = 0; j < joints_ && !jerk_from_column; ++j) {
     const std::span<const double> ddq = columns_["ddq_des." + std::to_string(j + 1)];
     std::vector<double> jerk(n, kNaN);
     for (std::size_t k = 1; k < n; ++k) jerk[k] = (ddq[k] - ddq[k - 1]) / period;
@@ -287,10 +292,11 @@ std::vector<std::filesystem::path> write_run_plots(const ScenarioRun& run,
     return written;
   }
   const scenario::ManipulatorScenario s = read_manipulator(scenario);
-  ManipulatorColumns columns(run.trace, s);
+  ManipulatorColumns columns(run.trace, s, run.decimated);
   write_png(render::render_figure(parameter_figure(columns.trace()), kPlotWidth, kPlotHeight,
                                   kPlotStyle),
             dir / "parameter.png", written);
+  io::throw_if_interrupted();
   // One column per quantity, one row per joint; tall enough for every joint's panel.
   const int height = std::max(kPlotHeight, 250 * static_cast<int>(columns.joints()));
   const render::FigureStyle style{.font_scale = 100};
@@ -299,6 +305,7 @@ std::vector<std::filesystem::path> write_run_plots(const ScenarioRun& run,
                             joint_figure(columns, JointQuantity::jerk)},
                            600, height, style),
             dir / "joints.png", written);
+  io::throw_if_interrupted();
   write_png(render_columns({joint_figure(columns, JointQuantity::torque),
                             joint_figure(columns, JointQuantity::torque_rate)},
                            700, height, style),
@@ -318,7 +325,7 @@ std::filesystem::path write_run_video(const ScenarioRun& run, const std::filesys
     return path;
   }
   const scenario::ManipulatorScenario s = read_manipulator(scenario);
-  ManipulatorColumns columns(run.trace, s);
+  ManipulatorColumns columns(run.trace, s, run.decimated);
   const std::vector<double> plus_one(run.trace.row_count(), 1.0);
   const std::vector<double> minus_one(run.trace.row_count(), -1.0);
   const render::Figure figure = manipulator_video_figure(columns, plus_one, minus_one);

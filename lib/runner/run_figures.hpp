@@ -6,7 +6,7 @@
 // Manipulator runs: parameter.png (u_d and u; du/dt against R-, R+; d2u/dt2 against S-, S+;
 // d3u/dt3 against U-, U+, non-finite bounds left out), joints.png (per joint the velocity,
 // acceleration and jerk of the desired motion against the joint limits in force at each t;
-// the jerk is the backward difference of ddq_des, the trace holding no jerk column),
+// the jerk is the backward difference of ddq_des, or the dddq_des column for a decimated trace),
 // torques.png (tau against the torque limits, dtau against the torque-rate limits);
 // video.mp4, the arm posed from the q.i columns (camera framing the whole motion) beside du/dt
 // against R-, R+ and the joint torques mapped into their limits, growing over time.
@@ -28,7 +28,9 @@
 
 namespace tss::runner {
 
-// Writes the PNG figures of run into dir (each atomically); returns them in order.
+// Writes the PNG figures of run into dir (each atomically); returns them in order. run.trace
+// may be a decimated envelope (run.decimated): figures are drawn at about 1000 points per line
+// anyway, and the envelope keeps every peak.
 // scenario is the file run was made from. Throws std::runtime_error if a file cannot be written.
 std::vector<std::filesystem::path> write_run_plots(const ScenarioRun& run,
                                                    const std::filesystem::path& scenario,
@@ -48,7 +50,10 @@ enum class JointQuantity { velocity, acceleration, jerk, torque, torque_rate };
 // valid while this object lives.
 class ManipulatorColumns {
  public:
-  ManipulatorColumns(const io::Trace& trace, const scenario::ManipulatorScenario& scenario);
+  // jerk_from_column: take the jerk from the dddq_des columns instead of differencing
+  // ddq_des (for a decimated trace, whose rows are not one period apart).
+  ManipulatorColumns(const io::Trace& trace, const scenario::ManipulatorScenario& scenario,
+                     bool jerk_from_column = false);
 
   long joints() const { return joints_; }
   render::TraceColumns& trace() { return columns_; }

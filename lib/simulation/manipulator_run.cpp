@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "io/interrupt.hpp"
 #include "io/json.hpp"
 #include "simulation/closed_loop.hpp"
 
@@ -44,10 +45,18 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
 
 ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenario,
                                      std::unique_ptr<path::ParameterSource> source) {
+  io::MemoryTraceSink sink;
+  ManipulatorRunResult result = run_manipulator(scenario, std::move(source), sink);
+  result.trace = std::move(sink.trace());
+  return result;
+}
+
+ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenario,
+                                     std::unique_ptr<path::ParameterSource> source, io::TraceSink& sink) {
   const long n = scenario.dof();
   const long samples = scenario.header.sample_count();
-  ManipulatorRunResult result{io::Trace(manipulator_trace_columns(n)), {}};
-  result.trace.reserve_rows(static_cast<std::size_t>(samples));
+  const std::vector<std::string> columns = manipulator_trace_columns(n);
+  ManipulatorRunResult result;
   ManipulatorSummary& summary = result.summary;
   summary.name = scenario.header.name;
   summary.samples = samples;
@@ -59,11 +68,13 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   ClosedLoop loop(scenario, std::move(source));
   const auto& torque_min = loop.controller().torque_min();
   const auto& torque_max = loop.controller().torque_max();
-  std::vector<double> row(result.trace.column_count());
+  std::vector<double> row(columns.size());
+  sink.begin(columns, static_cast<std::size_t>(samples));
   double step_total = 0, control_total = 0;
 
   const auto start = std::chrono::steady_clock::now();
   for (long k = 0; k < samples; ++k) {
+    io::throw_if_interrupted();
     const LoopSample& s = loop.step();
     const path::ParameterState& p = s.parameter.state;
     const filter::Bounds& b = s.parameter.bounds;
@@ -94,13 +105,14 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
     for (std::size_t flag = 0; flag < summary.status_samples.size(); ++flag) {
       if ((s.parameter.status >> flag) & 1u) ++summary.status_samples[flag];
     }
-    result.trace.add_row(row);
+    sink.add_row(row);
     step_total += s.step_seconds;
     control_total += s.control_seconds;
     summary.max_step_seconds = std::max(summary.max_step_seconds, s.step_seconds);
     summary.max_control_seconds = std::max(summary.max_control_seconds, s.control_seconds);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sink.end();
   summary.real_time_factor = static_cast<double>(samples) * scenario.header.sample_time / wall;
   summary.mean_step_seconds = step_total / static_cast<double>(samples);
   summary.mean_control_seconds = control_total / static_cast<double>(samples);

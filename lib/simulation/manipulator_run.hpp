@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "io/trace.hpp"
+#include "io/trace_sink.hpp"
 #include "path/parameter_source.hpp"
 #include "scenario/manipulator_scenario.hpp"
 
@@ -44,7 +45,7 @@ struct ManipulatorSummary {
 };
 
 struct ManipulatorRunResult {
-  io::Trace trace;
+  io::Trace trace;  // empty when the rows went to a sink
   ManipulatorSummary summary;
 };
 
@@ -55,6 +56,10 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
 // Runs it with u from the given source (for example the TSS).
 ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenario,
                                      std::unique_ptr<path::ParameterSource> source);
+// The rows handed to sink as they are made (begin, add_row per sample, end) instead of kept;
+// source null: u = u_d. Checks for SIGINT and SIGTERM every sample (io::throw_if_interrupted).
+ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenario,
+                                     std::unique_ptr<path::ParameterSource> source, io::TraceSink& sink);
 
 // The summary as JSON text (the caller writes it atomically, e.g. io::write_file_atomically).
 std::string manipulator_summary_json(const ManipulatorSummary& summary);
