@@ -3,13 +3,23 @@
 // duplicate or unknown column names, a missing ffmpeg. Each case runs the real binary under
 // `timeout` and asserts: the exit status (2 for bad input; 0 for inputs that are accepted), a
 // message naming the file (and the line and key where there is one), no file left in the output
-// folder, and that it finished within the time limit.
+// folder, and that it finished within the time limit. Then runs stopped by SIGINT/SIGTERM (also
+// while ffmpeg encodes), two runs into one folder, a read-only output folder and a full disk
+// (a 64 KB tmpfs when the test may mount one; an injected write failure in every case).
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -17,6 +27,8 @@
 #include "io/input_error.hpp"
 #include "io/trace.hpp"
 #include "support/shell.hpp"
+
+extern char** environ;
 
 namespace {
 
@@ -176,11 +188,12 @@ std::vector<Case> cases() {
     const std::string f = w.write("long.yaml", with("duration: 2", "duration: 1e300"));
     return Invocation{run_into(w, f), {at(f, 4), "key 'duration'", "more than 1e8 samples"}};
   });
-  // 99999 s at 1 ms: 1e8 samples x 18 columns would be 14 GB of trace; refused before the run.
-  add("TraceTooLargeForMemory", 2, [](const Workspace& w) {
+  // 99999 s at 1 ms: 1e8 samples x 18 columns, 1.8e9 numbers (about 40 GB of trace.csv); refused
+  // before the run.
+  add("TraceTooLargeForDisk", 2, [](const Workspace& w) {
     const std::string f =
         w.write("long.yaml", with("sample_time: 0.01\nduration: 2", "sample_time: 0.001\nduration: 99999"));
-    return Invocation{run_into(w, f), {at(f, 4), "key 'duration'", "GB of trace memory", "1 GB limit"}};
+    return Invocation{run_into(w, f), {at(f, 4), "key 'duration'", "1.8e+09 numbers", "limit of 1e9 numbers"}};
   });
 
   // --- nesting and aliases
@@ -311,6 +324,20 @@ std::vector<Case> cases() {
                       {"'--ignore y'", "'--column z'", a, b}};
   });
 
+  // --- where the outputs go
+  // A disk that fills up during the run (the write failure injected after 4 KB of trace.csv):
+  // exit 2 naming the file and the reason, nothing left.
+  add("DiskFullWhileWritingTheTrace", 2, [](const Workspace& w) {
+    const std::string f = w.write("s.yaml", with("duration: 2", "duration: 20"));
+    return Invocation{run_into(w, f), {"cannot write", "trace.csv", "No space left on device"},
+                      "env TSS_TEST_FAIL_WRITE_AFTER=4096 "};
+  });
+  add("OutputFolderIsAFile", 2, [](const Workspace& w) {
+    const std::string file = w.write("file", "not a folder");
+    return Invocation{"run " + w.write("s.yaml", kValid) + " -o " + file,
+                      {"cannot create output folder " + file, "a file of that name exists"}};
+  });
+
   // --- the command line and the environment
   add("VideoWithoutFfmpeg", 2, [](const Workspace& w) {
     const std::string f = w.write("s.yaml", kValid);
@@ -358,7 +385,9 @@ TEST_P(HostileInput, FailsCleanlyOrIsAccepted) {
     EXPECT_TRUE(fs::is_empty(w.out())) << "output left in " << w.out();
   }
   for (const auto& entry : fs::recursive_directory_iterator(w.dir())) {
-    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(name.find(".tmp"), std::string::npos) << entry.path();
+    EXPECT_EQ(name.find(".lock"), std::string::npos) << entry.path();  // the output folder's lock
   }
 }
 
@@ -420,6 +449,252 @@ TEST(CsvLimits, RowLimitIsALocatedError) {
   EXPECT_EQ(tss::io::read_trace_csv(csv, limits).row_count(), 4u);
   EXPECT_EQ(tss::io::CsvLimits{}.max_rows, 100'000'000u);
   EXPECT_EQ(tss::io::CsvLimits{}.max_line_bytes, 64u * 1024);
+}
+
+// --- runs that are stopped, run twice at once, or cannot write: through the real binary, started
+// with posix_spawn so that the test can signal it.
+
+// A running tss: its pid and where its stdout and stderr go.
+class Spawned {
+ public:
+  Spawned(const std::vector<std::string>& arguments, const fs::path& log) : log_(log) {
+    std::vector<std::string> args{TSS_BINARY};
+    args.insert(args.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (std::string& arg : args) argv.push_back(arg.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    const int error = posix_spawn(&pid_, TSS_BINARY, &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (error != 0) throw std::runtime_error("cannot start " + std::string(TSS_BINARY));
+  }
+  ~Spawned() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      int status = 0;
+      ::waitpid(pid_, &status, 0);
+    }
+  }
+  Spawned(const Spawned&) = delete;
+  Spawned& operator=(const Spawned&) = delete;
+
+  pid_t pid() const { return pid_; }
+  void signal(int number) const { ::kill(pid_, number); }
+  // The exit status, or -1 (and the process killed) after the time limit, or 128 + signal if
+  // it died of one.
+  int wait(double limit_seconds = kTimeLimitSeconds) {
+    const auto start = std::chrono::steady_clock::now();
+    int status = 0;
+    while (::waitpid(pid_, &status, WNOHANG) == 0) {
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limit_seconds) {
+        return -1;  // the destructor kills it
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  std::string output() const {
+    std::ifstream in(log_);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+
+ private:
+  fs::path log_;
+  pid_t pid_ = -1;
+};
+
+// Waits until path exists (true) or the limit passes (false).
+bool appears(const fs::path& path, double limit_seconds = 10) {
+  const auto start = std::chrono::steady_clock::now();
+  while (!fs::exists(path)) {
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limit_seconds) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+// A filter run long enough to be stopped: 5e6 samples at 1 ms.
+const std::string kLong = with("sample_time: 0.01\nduration: 2", "sample_time: 0.001\nduration: 5000");
+
+// Names a run leaves behind only when something went wrong.
+void expect_no_leftovers(const fs::path& dir) {
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(name.find(".tmp"), std::string::npos) << entry.path();
+    EXPECT_EQ(name.find(".lock"), std::string::npos) << entry.path();
+    EXPECT_EQ(name.find(".old-"), std::string::npos) << entry.path();
+  }
+}
+
+void expect_stopped_by(int signal, int status) {
+  const Workspace w(signal == SIGINT ? "sigint" : "sigterm");
+  const std::string f = w.write("long.yaml", kLong);
+  Spawned run({"run", f, "-o", w.out().string()}, w.dir() / "log.txt");
+  const fs::path staging = w.out().string() + ".tmp-" + std::to_string(run.pid());
+  ASSERT_TRUE(appears(staging / "trace.csv")) << "the run never started writing";
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  run.signal(signal);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(run.wait(), status) << run.output();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_NE(run.output().find(signal == SIGINT ? "interrupted by SIGINT" : "interrupted by SIGTERM"),
+            std::string::npos)
+      << run.output();
+  EXPECT_FALSE(fs::exists(w.out()));
+  fs::remove(w.dir() / "log.txt");
+  expect_no_leftovers(w.dir());
+}
+
+TEST(StoppedRun, SigintMidRunExits130AndLeavesNothing) { expect_stopped_by(SIGINT, 130); }
+TEST(StoppedRun, SigtermMidRunExits143AndLeavesNothing) { expect_stopped_by(SIGTERM, 143); }
+
+// SIGINT while ffmpeg encodes: the child is stopped and waited for, its file removed.
+TEST(StoppedRun, SigintDuringTheVideoStopsFfmpeg) {
+  if (tss::test::shell("command -v ffmpeg").status != 0) GTEST_SKIP() << "ffmpeg not installed";
+  const Workspace w("sigvideo");
+  const std::string f = w.write("s.yaml", with("duration: 2", "duration: 600"));  // 18000 frames
+  Spawned run({"run", f, "-o", w.out().string(), "--video"}, w.dir() / "log.txt");
+  const fs::path staging = w.out().string() + ".tmp-" + std::to_string(run.pid());
+  ASSERT_TRUE(appears(staging / ("video.mp4.tmp" + std::to_string(run.pid())), 15)) << run.output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // ffmpeg is tss's child.
+  std::vector<pid_t> children;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    std::ifstream stat(entry.path() / "stat");
+    std::string pid, name, state;
+    long parent = 0;
+    if (stat >> pid >> name >> state >> parent && parent == run.pid()) children.push_back(std::stoi(pid));
+  }
+  EXPECT_FALSE(children.empty());
+  run.signal(SIGINT);
+  EXPECT_EQ(run.wait(), 130) << run.output();
+  for (const pid_t child : children) EXPECT_FALSE(fs::exists("/proc/" + std::to_string(child) + "/exe")) << child;
+  EXPECT_FALSE(fs::exists(w.out()));
+  fs::remove(w.dir() / "log.txt");
+  expect_no_leftovers(w.dir());
+}
+
+// Two runs into one folder: the second is refused at once, naming the first; the first is not
+// disturbed (and is then stopped).
+TEST(ConcurrentRuns, SecondRunIntoTheSameFolderFailsNamingTheHolder) {
+  const Workspace w("concurrent");
+  const std::string f = w.write("long.yaml", kLong);
+  Spawned first({"run", f, "-o", w.out().string()}, w.dir() / "first.txt");
+  ASSERT_TRUE(appears(w.out().string() + ".tmp-" + std::to_string(first.pid()))) << first.output();
+  const auto start = std::chrono::steady_clock::now();
+  const tss::test::ShellResult second = tss_timed("run " + w.write("s.yaml", kValid) + " -o " + w.out().string());
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_EQ(second.status, 2) << second.output;
+  EXPECT_NE(second.output.find("in use by another tss run (pid " + std::to_string(first.pid()) + ","),
+            std::string::npos)
+      << second.output;
+  EXPECT_NE(second.output.find(w.out().string() + ".lock"), std::string::npos) << second.output;
+  first.signal(SIGTERM);
+  EXPECT_EQ(first.wait(), 143) << first.output();
+  EXPECT_FALSE(fs::exists(w.out()));
+  fs::remove(w.dir() / "first.txt");
+  expect_no_leftovers(w.dir());
+}
+
+// A lock file left by a killed run (nobody holds it) does not block the next run.
+TEST(ConcurrentRuns, StaleLockFileIsTakenOver) {
+  const Workspace w("stale");
+  w.write("out.lock", "99999999\n");
+  const tss::test::ShellResult r = tss_timed("run " + w.write("s.yaml", kValid) + " -o " + w.out().string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(w.out() / "trace.csv"));
+  expect_no_leftovers(w.dir());
+}
+
+// A second run replaces the first one's folder as a whole: the video of the first is gone.
+TEST(OutputFolder, RerunReplacesThePreviousSet) {
+  const Workspace w("rerun");
+  fs::create_directories(w.out());
+  std::ofstream(w.out() / "video.mp4") << "from an earlier run";
+  std::ofstream(w.out() / "trace.csv") << "t\n0\n";
+  const tss::test::ShellResult r = tss_timed("run " + w.write("s.yaml", kValid) + " -o " + w.out().string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(w.out())) files.push_back(entry.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"summary.json", "trace.csv"}));
+  EXPECT_EQ(tss::io::read_trace_csv(w.out() / "trace.csv").row_count(), 201u);
+  expect_no_leftovers(w.dir());
+}
+
+// A folder holding files a run does not write is not replaced (that would delete them).
+TEST(OutputFolder, FolderWithOtherFilesIsRefusedAndKept) {
+  const Workspace w("foreign");
+  fs::create_directories(w.out());
+  std::ofstream(w.out() / "notes.txt") << "mine";
+  const tss::test::ShellResult r = tss_timed("run " + w.write("s.yaml", kValid) + " -o " + w.out().string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("holds 'notes.txt'"), std::string::npos) << r.output;
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(w.out())) files.push_back(entry.path().filename().string());
+  EXPECT_EQ(files, (std::vector<std::string>{"notes.txt"}));
+  expect_no_leftovers(w.dir());
+}
+
+// A small file system mounted for one test (root only); unmounted before the folder goes.
+class Mount {
+ public:
+  Mount(const fs::path& dir, const std::string& options) : dir_(dir) {
+    fs::create_directories(dir);
+    mounted_ = ::geteuid() == 0 &&
+               tss::test::shell("mount -t tmpfs -o " + options + " tmpfs " + dir.string()).status == 0;
+  }
+  ~Mount() {
+    if (mounted_) tss::test::shell("umount " + dir_.string());
+  }
+  Mount(const Mount&) = delete;
+  Mount& operator=(const Mount&) = delete;
+  bool mounted() const { return mounted_; }
+
+ private:
+  fs::path dir_;
+  bool mounted_ = false;
+};
+
+// An output folder on a read-only file system (a read-only tmpfs as root, a 0555 folder
+// otherwise): exit 2 naming the folder and the reason, nothing written.
+TEST(UnwritableOutput, ReadOnlyOutputFolder) {
+  const Workspace w("readonly");
+  const fs::path ro = w.dir() / "ro";
+  const Mount mount(ro, "ro,size=64k");
+  if (!mount.mounted()) {
+    if (::geteuid() == 0) GTEST_SKIP() << "cannot mount here, and root ignores file permissions";
+    fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
+  }
+  const std::string out = (ro / "out").string();
+  const auto start = std::chrono::steady_clock::now();
+  const tss::test::ShellResult r = tss_timed("run " + w.write("s.yaml", kValid) + " -o " + out);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), kTimeLimitSeconds);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot create output folder " + out), std::string::npos) << r.output;
+  EXPECT_TRUE(r.output.find("Read-only file system") != std::string::npos ||
+              r.output.find("Permission denied") != std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::is_empty(ro));
+  if (!mount.mounted()) fs::permissions(ro, fs::perms::owner_all);
+}
+
+// A file system too small for the trace (a 64 KB tmpfs): refused before the run, nothing left.
+TEST(UnwritableOutput, FullDiskIsRefusedBeforeTheRun) {
+  const Workspace w("fulldisk");
+  const fs::path small = w.dir() / "small";
+  const Mount mount(small, "size=64k");
+  if (!mount.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (the injected write failure covers a full disk)";
+  const std::string f = w.write("s.yaml", with("duration: 2", "duration: 20"));  // 2001 x 18 numbers
+  const tss::test::ShellResult r = tss_timed("run " + f + " -o " + (small / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("trace.csv needs about"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("are free where " + (small / "out").string()), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(small));
 }
 
 }  // namespace
