@@ -1,6 +1,7 @@
 #pragma once
 // A trace: named columns of doubles, one row per control sample, first column "t".
-// Written as CSV with %.17g so every number round-trips exactly.
+// Written as CSV in the shortest text that reads back as the same double (every number
+// round-trips exactly; std::to_chars).
 
 #include <cstddef>
 #include <filesystem>
@@ -51,9 +52,10 @@ struct CsvLimits {
   std::size_t max_rows = 100'000'000;
 };
 
-// Writes atomically (temporary name, then rename). 17 significant digits round-trip every
-// double exactly (the trace.csv contract); fewer make smaller files (golden traces).
-void write_trace_csv(const Trace& trace, const std::filesystem::path& path, int significant_digits = 17);
+// Writes atomically (temporary name, then rename). significant_digits 0: the shortest text
+// that round-trips every double exactly (the trace.csv contract); N > 0: printf %.Ng (17
+// round-trips too; fewer make smaller files: golden traces).
+void write_trace_csv(const Trace& trace, const std::filesystem::path& path, int significant_digits = 0);
 // Throws InputError naming the file and line on malformed content: a directory, a line longer
 // than limits.max_line_bytes, a NUL byte, more than limits.max_rows rows, an empty or repeated
 // column name, a field that is not a number. A UTF-8 byte order mark and fields in double

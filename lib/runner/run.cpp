@@ -25,8 +25,8 @@ namespace tss::runner {
 
 namespace {
 
-// trace.csv's numbers: 17 significant digits (printf %.17g).
-constexpr int kTraceDigits = 17;
+// trace.csv's numbers: the shortest text that reads back as the same double (std::to_chars).
+constexpr int kTraceDigits = 0;
 
 // The kinds of scenario this build runs, and how to read the kind key.
 std::string read_kind(const scenario::YamlMap& root) {

@@ -20,3 +20,6 @@ target_link_libraries(tss_bench_scaling PRIVATE tss_scaling benchmark::benchmark
 add_executable(tss_bench_tss bench_tss.cpp)
 target_link_libraries(tss_bench_tss PRIVATE tss_simulation benchmark::benchmark)
 target_compile_definitions(tss_bench_tss PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(tss_bench_csv bench_csv.cpp)
+target_link_libraries(tss_bench_csv PRIVATE tss_io benchmark::benchmark)
