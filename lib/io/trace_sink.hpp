@@ -42,7 +42,7 @@ class MemoryTraceSink : public TraceSink {
 class EnvelopeTraceSink : public TraceSink {
  public:
   explicit EnvelopeTraceSink(std::size_t max_rows = kDefaultMaxRows) : max_rows_(max_rows < 2 ? 2 : max_rows) {}
-  static constexpr std::size_t kDefaultMaxRows = 100'000;
+  static constexpr std::size_t kDefaultMaxRows = 50'000;
 
   void begin(const std::vector<std::string>& columns, std::size_t expected_rows) override;
   void add_row(std::span<const double> row) override;
