@@ -9,10 +9,20 @@ namespace tss::filter {
 
 namespace {
 
+// std::floor, bit for bit, without the library call (GCC calls floor() unless SSE4.1 is
+// enabled, and the stop takes several floors per evaluation). Exact: for |x| < 2^52 the
+// truncation toward zero and t - 1 are exact, and zeros keep their sign.
+double exact_floor(double x) {
+  if (x == 0) return x;                                 // floor(-0) = -0
+  if (!(std::abs(x) < 0x1p52)) return std::floor(x);  // large (already whole), infinite or NaN
+  const double t = static_cast<double>(static_cast<long long>(x));
+  return t > x ? t - 1 : t;
+}
+
 // braking_room in units of J T^2 against s = acceleration / (J T). Continuous, increasing,
 // 0 on [-1, 0].
 double unit_braking_room(double s) {
-  const double m = std::floor(s);
+  const double m = exact_floor(s);
   return (m + 1) * s - m * (m + 1) / 2;
 }
 
@@ -31,7 +41,7 @@ Motion hold_jerk(const Motion& m, double u, double n, double T) {
 // Displacement of the final arc that starts at acceleration -s ju T (on the arc: m = floor(s)
 // samples of +ju, then one sample of jerk beta ju, beta = s - m, that lands on (0, 0)).
 double final_arc(double s, double ju, double T) {
-  const double m = std::floor(s);
+  const double m = exact_floor(s);
   const double beta = s - m;
   return ju * T * T * T * (m * m * m * kSixth + beta * (m * m / 2 + m / 2 + kSixth));
 }
@@ -60,7 +70,7 @@ Stop stop_positive(double v, double a, double jd, double ju, double room, double
   if (full_brake(0)) {
     const double peak = std::max(floor_a, -std::sqrt(std::max(0.0, (v + a * a * (T / 2) * inv_jd_T) *
                                                                  (2 * jd * ju / (jd + ju)))));
-    n1 = std::max(1.0, std::floor((a - peak) * inv_jd_T));
+    n1 = std::max(1.0, exact_floor((a - peak) * inv_jd_T));
     for (int k = 0; k < precision::max_sample_corrections && full_brake(n1); ++k) n1 += 1;
     for (int k = 0; k < precision::max_sample_corrections && n1 > 1 && !full_brake(n1 - 1); ++k) n1 -= 1;
   }
@@ -76,7 +86,7 @@ Stop stop_positive(double v, double a, double jd, double ju, double room, double
     const double floor_jerk = (floor_a - s.a) * inv_T;
     s = hold_jerk(s, floor_jerk, 1, T);
     c = s.v + T * s.a / 2;
-    n2 = c >= hold_room ? std::floor((c - hold_room) / (-floor_a * T)) + 1 : 0;
+    n2 = c >= hold_room ? exact_floor((c - hold_room) / (-floor_a * T)) + 1 : 0;
     s = hold_jerk(s, 0, n2, T);
     c = s.v + T * s.a / 2;
   }
@@ -93,7 +103,7 @@ double braking_room(double w, double J, double T) { return J * T * T * unit_brak
 
 double braking_acceleration(double c, double J, double T) {
   const double room = c / (J * T * T);
-  double m = std::floor((std::sqrt(1 + 8 * room) - 1) / 2);
+  double m = exact_floor((std::sqrt(1 + 8 * room) - 1) / 2);
   // Guard the floor against rounding of the square root (at most one step either way).
   if ((m + 1) * (m + 2) / 2 <= room) m += 1;
   if (m > 0 && m * (m + 1) / 2 > room) m -= 1;
