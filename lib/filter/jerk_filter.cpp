@@ -1,7 +1,9 @@
 #include "filter/jerk_filter.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -13,13 +15,16 @@ namespace tss::filter {
 
 namespace {
 
-using Matrix3 = std::array<std::array<double, 3>, 3>;
+template <class F>
+using Matrix3T = std::array<std::array<F, 3>, 3>;
+using Matrix3 = Matrix3T<double>;
 
-Matrix3 inverse(const Matrix3& m) {
-  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+template <class F>
+Matrix3T<F> inverse(const Matrix3T<F>& m) {
+  const F det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
                      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                      m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  Matrix3 inv{};
+  Matrix3T<F> inv{};
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) {
       // Cofactor of (c, r), transposed.
@@ -40,6 +45,10 @@ bool within_interval(double value, const JerkInterval& interval) {
   return within(value, interval.lower, interval.upper);
 }
 
+bool reference_feasible(const Reference& reference, const Bounds& b) {
+  return within(reference.dr, b.dx_min, b.dx_max) && within(reference.ddr, b.ddx_min, b.ddx_max);
+}
+
 // Whether the error state is at the rounding floor of the position (see precision.hpp).
 bool on_reference(double e, double de, double dde, const Reference& ref, double T) {
   const double tolerance = precision::snap_ulps * std::numeric_limits<double>::epsilon() *
@@ -47,26 +56,62 @@ bool on_reference(double e, double de, double dde, const Reference& ref, double 
   return std::abs(e) <= tolerance && std::abs(de) * T <= tolerance && std::abs(dde) * T * T <= tolerance;
 }
 
+// -[A²B AB B]⁻¹ A³ for sample time T, in the arithmetic of F.
+template <class F>
+Matrix3T<F> dead_beat_gain(F T) {
+  // Columns: the effect of u0, u1, u2 on the error state after three samples.
+  const Matrix3T<F> reach{{{19 * T * T * T / 6, 7 * T * T * T / 6, T * T * T / 6},
+                           {5 * T * T / 2, 3 * T * T / 2, T * T / 2},
+                           {T, T, T}}};
+  const Matrix3T<F> reach_inverse = inverse(reach);
+  const Matrix3T<F> a_cubed{{{1, 3 * T, 9 * T * T / 2}, {0, 1, 3 * T}, {0, 0, 1}}};
+  Matrix3T<F> gain{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      F sum = 0;
+      for (int k = 0; k < 3; ++k) sum += reach_inverse[r][k] * a_cubed[k][c];
+      gain[r][c] = -sum;
+    }
+  }
+  return gain;
+}
+
+bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+bool same(const Bounds& a, const Bounds& b) {
+  return same(a.dx_min, b.dx_min) && same(a.dx_max, b.dx_max) && same(a.ddx_min, b.ddx_min) &&
+         same(a.ddx_max, b.ddx_max) && same(a.dddx_min, b.dddx_min) && same(a.dddx_max, b.dddx_max);
+}
+
+constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+
 }  // namespace
 
-JerkFilter::JerkFilter(double sample_time, const State& initial) : T_(sample_time), state_(initial) {
+JerkFilter::JerkFilter(double sample_time, const State& initial, Decision decision)
+    : T_(sample_time), state_(initial), fast_(decision == Decision::fast) {
   if (!(sample_time > 0) || !std::isfinite(sample_time)) {
     throw std::invalid_argument("JerkFilter: sample_time must be positive and finite");
   }
-  const double T = T_;
-  // Columns: the effect of u0, u1, u2 on the error state after three samples.
-  const Matrix3 reach{{{19 * T * T * T / 6, 7 * T * T * T / 6, T * T * T / 6},
-                       {5 * T * T / 2, 3 * T * T / 2, T * T / 2},
-                       {T, T, T}}};
-  const Matrix3 reach_inverse = inverse(reach);
-  const Matrix3 a_cubed{{{1, 3 * T, 9 * T * T / 2}, {0, 1, 3 * T}, {0, 0, 1}}};
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      double sum = 0;
-      for (int k = 0; k < 3; ++k) sum += reach_inverse[r][k] * a_cubed[k][c];
-      dead_beat_gain_[r][c] = -sum;
+  dead_beat_gain_ = dead_beat_gain(T_);
+  // The gain's rounding, against the same computation in long double (whose own error is far
+  // below the floor of 1e-13 taken here), relative to each column's largest entry.
+  const Matrix3T<long double> reference_gain = dead_beat_gain(static_cast<long double>(T_));
+  double error = 0;
+  for (int c = 0; c < 3; ++c) {
+    long double column = 0;
+    for (int r = 0; r < 3; ++r) column = std::max(column, std::abs(reference_gain[r][c]));
+    for (int r = 0; r < 3; ++r) {
+      const long double gap = std::abs(static_cast<long double>(dead_beat_gain_[r][c]) - reference_gain[r][c]);
+      if (column > 0) error = std::max(error, static_cast<double>(gap / column));
     }
   }
+  gain_error_ = std::max(4 * error, 1e-13);
+  for (int c = 0; c < 3; ++c) {
+    double column = 0;
+    for (int r = 0; r < 3; ++r) column = std::max(column, std::abs(dead_beat_gain_[r][c]));
+    gain_column_max_[c] = column * (1 + gain_error_) + std::numeric_limits<double>::min();
+  }
+  if (!std::isfinite(gain_error_) || !(gain_error_ < 1e-9)) fast_ = false;
 }
 
 std::array<double, 3> JerkFilter::dead_beat(double e, double de, double dde) const {
@@ -148,7 +193,7 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
   const double room_floor = 1e-9 * (b.ddx_max - b.ddx_min);
   const StopLimits limits{b.dddx_max, -b.dddx_min, std::max(b.ddx_max - reference.ddr, room_floor),
                           std::max(reference.ddr - b.ddx_min, room_floor)};
-  const JerkInterval allowed = viable_jerk_interval(state_.dx, state_.ddx, b, T);
+  const JerkInterval allowed = fast_ ? viable_state_interval(b) : viable_jerk_interval(state_.dx, state_.ddx, b, T);
   const double sigma_tolerance = precision::snap_ulps * std::numeric_limits<double>::epsilon() *
                                  std::max({1.0, std::abs(reference.r), std::abs(state_.x)});
   const auto sigma_next = [&](double u) {
@@ -165,14 +210,21 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
   // when the last sample was one, test that end first. A result beyond the tolerance is the
   // answer whatever the current sigma (sigma_next is increasing and equals the current sigma at
   // the stop's own jerk), so this only saves the evaluation of the current stop.
+  // (Recorded for the cruise decision: what sigma_next took besides e.)
   if (side_ == SurfaceSide::below) {
     f_hi = sigma_next(hi);
     have_hi = true;
-    if (f_hi < -sigma_tolerance) return hi;
+    if (f_hi < -sigma_tolerance) {
+      candidate_ = {T * (de + T * (dde / 2 + T * hi / 6)), last_stop_.stop.offset, true};
+      return hi;
+    }
   } else if (side_ == SurfaceSide::above) {
     f_lo = sigma_next(lo);
     have_lo = true;
-    if (f_lo > sigma_tolerance) return lo;
+    if (f_lo > sigma_tolerance) {
+      candidate_ = {T * (de + T * (dde / 2 + T * lo / 6)), last_stop_.stop.offset, true};
+      return lo;
+    }
   }
   // On the surface (to rounding): the stop's own jerk keeps the next state on it exactly;
   // solving for it instead would turn the rounding of sigma into jerk noise.
@@ -225,14 +277,61 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
   return u;
 }
 
-Sample JerkFilter::step(const Reference& reference, const Bounds& b) {
+JerkInterval JerkFilter::viable_state_interval(const Bounds& b) {
+  ViableMemo& m = viable_memo_;
+  if (!(m.valid && same(m.dx, state_.dx) && same(m.ddx, state_.ddx) && same(m.bounds, b))) {
+    m = {state_.dx, state_.ddx, b, viable_jerk_interval(state_.dx, state_.ddx, b, T_), true};
+  }
+  return m.interval;
+}
+
+bool JerkFilter::dead_beat_first_jerk_out(double e, double de, double dde, const Bounds& b) const {
+  // dead_beat(e, de, dde)[0], and the first test of dead_beat_feasible.
+  const double u0 = dead_beat_gain_[0][0] * e + dead_beat_gain_[0][1] * de + dead_beat_gain_[0][2] * dde;
+  return !within(u0, b.dddx_min, b.dddx_max);
+}
+
+JerkFilter::FarTerms JerkFilter::far_terms(const Reference& r, double de, double dde, const Bounds& b) const {
+  const double T = T_;
+  const State& s = state_;
+  const double J = std::max({1.0, -b.dddx_min, b.dddx_max});
+  const double a_dde = std::abs(s.ddx) + std::abs(r.ddr) + T * J;
+  const double a_de = std::abs(s.dx) + std::abs(r.dr) + T * (std::abs(s.ddx) + std::abs(r.ddr)) + T * T * J;
+  return {T * (4 * de + 8 * T * dde),
+          T * (std::abs(s.dx) + std::abs(r.dr)) + T * T * (std::abs(s.ddx) + std::abs(r.ddr)) + T * T * T * J,
+          gain_column_max_[1] * a_de + gain_column_max_[2] * a_dde, T * a_de + T * T * a_dde};
+}
+
+// Proof. Take the doubles x, r, ... as exact reals, z = (e, de, dde) the exact error state and
+// G the exact dead-beat gain. A four-sample landing with first jerk mu (|mu| <= J, the larger
+// jerk bound: four_sample_landing starts from [dddx_min, dddx_max]) has the dead-beat jerks
+// u1..u3 = G (A z + B mu) of the state it leads to, and lands the position:
+//   E4 + T^3/6 (37 mu + 19 u1 + 7 u2 + u3) = 0,  E4 = e + 4 T de + 8 T^2 dde.
+// So |E4| > 145/6 T^3 J gives |19 u1 + 7 u2 + u3| > 108 J: some |ui| > 4 J, for every mu.
+// four_sample_landing computes ui(mu) as p + q mu from rounded states and the rounded gain;
+// with a_e, a_de, a_dde bounding the magnitudes that enter each component (and J' = max(1, J)
+// the jerk of the mu = 1 evaluation), S = sum g_j a_j (g: column maxima of the gain, enlarged
+// by its relative error), the computed p + q mu is within (gain_error + 16 eps) S (1 + 2 J) of
+// ui(mu), which the guard keeps below J: the bad ui is above 3 J computed, where the accepted
+// jerks are below 1.01 J; the rounding of the interval's ends (3 eps of |p| / |q|, p <= S) is
+// far below the gap 1.99 J / |q| between the two. So every mu is refused by some jerk, the
+// interval is empty, and so (each constraint only narrowing it) is four_sample_landing's.
+// Three samples: dead_beat_first_jerk_out decides those it skips exactly.
+// The rounding of E4 itself (e, de, dde and the sum) is within the 256 eps slack.
+bool JerkFilter::too_far_to_land(double e, double x, double r, const FarTerms& terms, const Bounds& b) const {
+  const double J = std::max(-b.dddx_min, b.dddx_max);
+  const double scale_e = std::abs(x) + std::abs(r) + terms.scale_e_rest;
+  const double sum = gain_column_max_[0] * scale_e + terms.sum_rest;
+  if (!(J >= 1e-9 && (gain_error_ + 16 * kEpsilon) * sum * (1 + 2 * J) <= J)) return false;
+  const double T3 = T_ * T_ * T_;
+  return std::abs(e + terms.e4_part) > 145.0 / 6 * T3 * J + 256 * kEpsilon * (scale_e + terms.slack_rest);
+}
+
+double JerkFilter::decide(const Reference& reference, const Bounds& b) {
+  candidate_.valid = false;
   const double e = state_.x - reference.r;
   const double de = state_.dx - reference.dr;
   const double dde = state_.ddx - reference.ddr;
-  const bool reference_feasible =
-      within(reference.dr, b.dx_min, b.dx_max) && within(reference.ddr, b.ddx_min, b.ddx_max);
-
-  double jerk = 0;
   // Staying on the reference needs jerk 0 to be viable too: a parabola about to cross a
   // velocity bound must be left early enough to brake onto the bound (a step or a ramp within
   // the bounds stays viable).
@@ -240,14 +339,82 @@ Sample JerkFilter::step(const Reference& reference, const Bounds& b) {
     return reference.ddr == 0 ||
            within_interval(0.0, viable_jerk_interval(reference.dr, reference.ddr, b, T_));
   };
-  if (reference_feasible && on_reference(e, de, dde, reference, T_) && zero_jerk_viable()) {
-    state_ = {reference.r, reference.dr, reference.ddr};
-  } else if (const auto landing = dead_beat(e, de, dde); dead_beat_feasible(landing, reference, b)) {
-    jerk = std::clamp(landing[0], b.dddx_min, b.dddx_max);
-  } else if (const auto first = four_sample_landing(reference, b); first[0] <= first[1]) {
-    jerk = std::clamp(surface_jerk(reference, b), first[0], first[1]);
+  if (!fast_) {
+    if (reference_feasible(reference, b) && on_reference(e, de, dde, reference, T_) && zero_jerk_viable()) {
+      state_ = {reference.r, reference.dr, reference.ddr};
+      return 0;
+    }
+    if (const auto landing = dead_beat(e, de, dde); dead_beat_feasible(landing, reference, b)) {
+      return std::clamp(landing[0], b.dddx_min, b.dddx_max);
+    }
+    if (const auto first = four_sample_landing(reference, b); first[0] <= first[1]) {
+      return std::clamp(surface_jerk(reference, b), first[0], first[1]);
+    }
+    return surface_jerk(reference, b);
+  }
+
+  // The same decision; the memos are keyed on every input of what they hold.
+  ReferenceMemo& m = reference_memo_;
+  if (!(m.valid && same(m.dr, reference.dr) && same(m.ddr, reference.ddr) && same(m.bounds, b))) {
+    m = {reference.dr, reference.ddr, b, reference_feasible(reference, b), -1, true};
+  }
+  if (m.feasible && on_reference(e, de, dde, reference, T_)) {
+    if (m.zero_jerk_viable < 0) m.zero_jerk_viable = zero_jerk_viable() ? 1 : 0;
+    if (m.zero_jerk_viable != 0) {
+      state_ = {reference.r, reference.dr, reference.ddr};
+      return 0;
+    }
+  }
+  if (!dead_beat_first_jerk_out(e, de, dde, b)) {
+    if (const auto landing = dead_beat(e, de, dde); dead_beat_feasible(landing, reference, b)) {
+      return std::clamp(landing[0], b.dddx_min, b.dddx_max);
+    }
+  }
+  const FarTerms far = far_terms(reference, de, dde, b);
+  if (!too_far_to_land(e, state_.x, reference.r, far, b)) {
+    if (const auto first = four_sample_landing(reference, b); first[0] <= first[1]) {
+      return std::clamp(surface_jerk(reference, b), first[0], first[1]);
+    }
+  }
+  const double jerk = surface_jerk(reference, b);
+  if (candidate_.valid) {
+    // The full-bound jerk from the side hint: what the next sample needs to take it again.
+    cruise_ = {state_.dx, state_.ddx, reference.dr, reference.ddr, b, de, dde,
+               dead_beat_gain_[0][1] * de, dead_beat_gain_[0][2] * dde, far,
+               m.feasible, candidate_.e1_part, candidate_.offset, jerk, side_ == SurfaceSide::below, true};
+  }
+  return jerk;
+}
+
+// Exactly what decide() does on these inputs when the key matches: the reference's
+// feasibility, the viable interval (so the jerk), the stop limits and the next state's stop
+// depend only on the key; what depends on x and r is evaluated as decide() evaluates it.
+bool JerkFilter::cruise(const Reference& reference, const Bounds& b, double& jerk) {
+  const Cruise& c = cruise_;
+  if (!(c.valid && same(c.dx, state_.dx) && same(c.ddx, state_.ddx) && same(c.dr, reference.dr) &&
+        same(c.ddr, reference.ddr) && same(c.bounds, b))) {
+    return false;
+  }
+  const double e = state_.x - reference.r;
+  if (c.feasible && on_reference(e, c.de, c.dde, reference, T_)) return false;
+  const double u0 = dead_beat_gain_[0][0] * e + c.u0_de + c.u0_dde;
+  if (within(u0, b.dddx_min, b.dddx_max)) return false;
+  if (!too_far_to_land(e, state_.x, reference.r, c.far, b)) return false;
+  const double sigma_tolerance = precision::snap_ulps * std::numeric_limits<double>::epsilon() *
+                                 std::max({1.0, std::abs(reference.r), std::abs(state_.x)});
+  const double f = e + c.e1_part + c.offset;
+  if (c.below ? !(f < -sigma_tolerance) : !(f > sigma_tolerance)) return false;
+  jerk = c.jerk;
+  return true;
+}
+
+Sample JerkFilter::step(const Reference& reference, const Bounds& b) {
+  double jerk = 0;
+  if (fast_ && cruise(reference, b, jerk)) {
+    ++cruise_samples_;
   } else {
-    jerk = surface_jerk(reference, b);
+    cruise_.valid = false;
+    jerk = decide(reference, b);
   }
   if (std::abs(jerk) < precision::zero_jerk_relative * (b.dddx_max - b.dddx_min)) jerk = 0;
   const Sample out{state_, jerk};

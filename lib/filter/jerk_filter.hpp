@@ -20,25 +20,44 @@
 //     jerk. The jerk is bang, zero, or one intermediate value on each phase change of the
 //     stop: no chattering, and the landing is as early as the discrete dynamics allow.
 // step() has no allocation and no unbounded loop.
+//
+// Fast path (Decision::fast, the default): the same decision, bit for bit, without re-deriving
+// what cannot have changed. Every shortcut is either a memo keyed bit for bit on all the
+// inputs of a pure computation (the reference's feasibility, the viable interval of the state,
+// the whole cruise decision below), or a test proven to give the answer of the computation it
+// skips (a three- or four-sample landing is refused as soon as the first jerk it would need is
+// out of bounds, or when the error is provably too far from the reference for any landing in
+// four samples within the jerk bound). Cruising (a sample off the braking surface that took the
+// full-bound jerk toward it, and a next sample with the same velocity, acceleration,
+// reference slope and curvature and bounds: at a velocity bound, at a jerk or acceleration
+// bound with the state unchanged, toward a far reference) re-checks only what depends on the
+// position. Decision::full runs the whole decision every sample (for tests).
 
 #include <array>
 
 #include "filter/stopping.hpp"
 #include "filter/trajectory_filter.hpp"
+#include "filter/velocity_guard.hpp"
 
 namespace tss::filter {
 
 class JerkFilter final : public TrajectoryFilter {
  public:
+  // Whether step() may reuse what it derived at the last sample (same outputs bit for bit).
+  enum class Decision { fast, full };
+
   // sample_time T > 0 [s]; initial state of the output.
-  JerkFilter(double sample_time, const State& initial);
+  JerkFilter(double sample_time, const State& initial, Decision decision = Decision::fast);
 
   Sample step(const Reference& reference, const Bounds& bounds) override;
   void reset(const State& state) override {
     state_ = state;
     side_ = SurfaceSide::on;
+    cruise_.valid = false;
   }
   const State& state() const override { return state_; }
+  // Samples decided by the cruise path since construction (a statistic for tests and benchmarks).
+  long cruise_samples() const { return cruise_samples_; }
   double sample_time() const override { return T_; }
 
  private:
@@ -68,6 +87,67 @@ class JerkFilter final : public TrajectoryFilter {
     bool valid = false;
   } last_stop_;
   std::array<std::array<double, 3>, 3> dead_beat_gain_{};  // -[A²B AB B]⁻¹ A³
+
+  // The jerk of the whole decision, before the rounding residue is zeroed.
+  double decide(const Reference& reference, const Bounds& bounds);
+  // Decision::fast only: the cruise decision again, or false (then decide()).
+  bool cruise(const Reference& reference, const Bounds& bounds, double& jerk);
+  // The parts of too_far_to_land's test that do not depend on the positions x and r.
+  struct FarTerms {
+    double e4_part = 0;       // E4 - e, E4 = e + 4 T de + 8 T^2 dde
+    double scale_e_rest = 0;  // a_e - |x| - |r|
+    double sum_rest = 0;      // S - g_e a_e
+    double slack_rest = 0;    // T a_de + T^2 a_dde
+  };
+  FarTerms far_terms(const Reference& reference, double de, double dde, const Bounds& bounds) const;
+  // Proven: no four-sample landing within the jerk bounds exists from this error
+  // (four_sample_landing would return an empty interval).
+  bool too_far_to_land(double e, double x, double r, const FarTerms& terms, const Bounds& bounds) const;
+  bool dead_beat_first_jerk_out(double e, double de, double dde, const Bounds& bounds) const;
+  JerkInterval viable_state_interval(const Bounds& bounds);
+
+  bool fast_ = true;
+  long cruise_samples_ = 0;
+  // Column maxima of |dead_beat_gain_|, enlarged by the gain's measured relative error
+  // gain_error_ (against a long double inverse), for the error bound of too_far_to_land.
+  std::array<double, 3> gain_column_max_{};
+  double gain_error_ = 1;
+
+  // Memo of reference_feasible and of the zero-jerk viability, keyed on (dr, ddr, bounds).
+  struct ReferenceMemo {
+    double dr = 0, ddr = 0;
+    Bounds bounds;
+    bool feasible = false;
+    signed char zero_jerk_viable = -1;  // -1: not evaluated
+    bool valid = false;
+  } reference_memo_;
+  // Memo of viable_jerk_interval(state.dx, state.ddx, bounds).
+  struct ViableMemo {
+    double dx = 0, ddx = 0;
+    Bounds bounds;
+    JerkInterval interval;
+    bool valid = false;
+  } viable_memo_;
+  // The last sample's decision when it was the full-bound jerk toward the braking surface from
+  // the side hint: everything it took that does not depend on the positions x and r.
+  struct Cruise {
+    double dx = 0, ddx = 0, dr = 0, ddr = 0;  // key, with the bounds
+    Bounds bounds;
+    double de = 0, dde = 0;
+    double u0_de = 0, u0_dde = 0;    // dead-beat first jerk: gain * de, gain * dde
+    FarTerms far;
+    bool feasible = false;           // reference_feasible
+    double e1_part = 0;              // e1 - e of sigma_next(jerk)
+    double offset = 0;               // of the stop from the next state
+    double jerk = 0;                 // decided (before zeroing the residue)
+    bool below = true;               // side of the surface: f < -tolerance wanted, or f > tolerance
+    bool valid = false;
+  } cruise_;
+  // Set by surface_jerk when it returned the full-bound jerk from the side hint.
+  struct CruiseCandidate {
+    double e1_part = 0, offset = 0;
+    bool valid = false;
+  } candidate_;
 };
 
 }  // namespace tss::filter
