@@ -10,3 +10,8 @@ gtest_discover_tests(tss_filter_optimality_tests PROPERTIES TIMEOUT 600)
 add_executable(tss_filter_property_tests test_properties.cpp)
 target_link_libraries(tss_filter_property_tests PRIVATE tss_filter GTest::gtest_main)
 gtest_discover_tests(tss_filter_property_tests PROPERTIES TIMEOUT 600)
+
+# The fast path against the full decision, bit for bit.
+add_executable(tss_filter_fast_path_tests test_fast_path.cpp)
+target_link_libraries(tss_filter_fast_path_tests PRIVATE tss_filter GTest::gtest_main)
+gtest_discover_tests(tss_filter_fast_path_tests PROPERTIES TIMEOUT 600)

@@ -1,0 +1,113 @@
+// The fast path of JerkFilter (Decision::fast) against the whole decision every sample
+// (Decision::full): the same inputs, the same outputs and state bit for bit, on random
+// transients whose bounds and references change at random samples.
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "filter/jerk_filter.hpp"
+#include "random_cases.hpp"
+
+namespace tss::filter {
+namespace {
+
+bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+bool same(const State& a, const State& b) { return same(a.x, b.x) && same(a.dx, b.dx) && same(a.ddx, b.ddx); }
+
+struct Totals {
+  long samples = 0, differing = 0, cruise = 0;
+};
+
+// One transient of len samples from a drawn case; at random samples the bounds are redrawn or
+// scaled (tightened below the state too), the reference is redrawn, pushed beyond a velocity
+// bound, or re-evaluated from its parabola instead of advanced (not the predicted bits).
+void run_transient(testing::CaseGenerator& g, double T, int len, Totals& totals) {
+  const testing::Case c = g.draw(20);
+  JerkFilter fast(T, c.start, JerkFilter::Decision::fast);
+  JerkFilter full(T, c.start, JerkFilter::Decision::full);
+  Reference ref = c.reference;
+  Bounds b = c.bounds;
+  for (int k = 0; k < len; ++k) {
+    const Sample a = fast.step(ref, b);
+    const Sample f = full.step(ref, b);
+    ++totals.samples;
+    if (!same(a.state, f.state) || !same(a.jerk, f.jerk) || !same(fast.state(), full.state())) {
+      if (++totals.differing <= 5) {
+        std::printf("differ at sample %d: jerk %.17g vs %.17g, state (%.17g %.17g %.17g) vs (%.17g %.17g %.17g)\n",
+                    k, a.jerk, f.jerk, fast.state().x, fast.state().dx, fast.state().ddx, full.state().x,
+                    full.state().dx, full.state().ddx);
+      }
+      return;
+    }
+    const double u = g.uniform(0, 1);
+    if (u < 0.002) {
+      b = g.bounds();
+    } else if (u < 0.004) {
+      const double s = g.uniform(0.3, 1.5);
+      b.dx_min *= s;
+      b.dx_max *= s;
+      b.ddx_min *= s;
+      b.ddx_max *= s;
+    } else if (u < 0.006) {
+      ref = g.reference(b, static_cast<testing::ReferenceShape>(k % 3), 5);
+    } else if (u < 0.007) {
+      ref = {ref.r, (k % 2 ? b.dx_max : b.dx_min) * g.uniform(1.1, 2), 0};  // unreachable: cruise at the bound
+    } else if (u < 0.0075) {
+      // Reset both mid-transient (and so the caches of the fast path).
+      const State s{ref.r + g.uniform(-1, 1), 0, 0};
+      fast.reset(s);
+      full.reset(s);
+    }
+    if (u > 0.5 && u < 0.6) {
+      ref = {ref.r + T * ref.dr + ref.ddr / 2 * T * T, ref.dr + ref.ddr * T, ref.ddr};
+    } else {
+      ref = advance(ref, T);
+    }
+  }
+  totals.cruise += fast.cruise_samples();
+}
+
+TEST(FilterFastPath, EqualsTheFullDecisionBitForBitOnRandomTransients) {
+  testing::CaseGenerator generator(20261215);
+  Totals totals;
+  int transients = 0;
+  while (totals.samples < 1000000) {
+    const double T = generator.uniform(0, 1) < 0.5 ? 0.001 : 0.01;
+    run_transient(generator, T, static_cast<int>(generator.uniform(200, 3000)), totals);
+    ++transients;
+  }
+  std::printf("%d transients, %ld samples, %ld by the cruise path, %ld differing\n", transients, totals.samples,
+              totals.cruise, totals.differing);
+  EXPECT_EQ(totals.differing, 0);
+  EXPECT_GE(totals.samples, 100000);
+  EXPECT_GT(totals.cruise, totals.samples / 20) << "the fast path should be exercised";
+}
+
+// A long cruise at a velocity bound (a ramp faster than R+) and a long rest on a ramp: the
+// cases the fast path is for, sample after sample.
+TEST(FilterFastPath, EqualsTheFullDecisionWhileCruisingAndResting) {
+  const double T = 0.001;
+  const Bounds b{-2, 1.5, -4, 5, -30, 25};
+  long cruise = 0;
+  for (const Reference start : {Reference{3, 2.5, 0}, Reference{-3, -2.5, 0}, Reference{1, 0.5, 0}}) {
+    JerkFilter fast(T, {0, 0, 0});
+    JerkFilter full(T, {0, 0, 0}, JerkFilter::Decision::full);
+    Reference ref = start;
+    for (int k = 0; k < 20000; ++k) {
+      const Sample a = fast.step(ref, b);
+      const Sample f = full.step(ref, b);
+      ASSERT_TRUE(same(a.state, f.state) && same(a.jerk, f.jerk)) << "sample " << k;
+      ref = advance(ref, T);
+    }
+    cruise += fast.cruise_samples();
+  }
+  EXPECT_GT(cruise, 20000);
+}
+
+}  // namespace
+}  // namespace tss::filter
