@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -79,8 +80,8 @@ Matrix3T<F> dead_beat_gain(F T) {
 bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 bool same(const Bounds& a, const Bounds& b) {
-  return same(a.dx_min, b.dx_min) && same(a.dx_max, b.dx_max) && same(a.ddx_min, b.ddx_min) &&
-         same(a.ddx_max, b.ddx_max) && same(a.dddx_min, b.dddx_min) && same(a.dddx_max, b.dddx_max);
+  static_assert(sizeof(Bounds) == 6 * sizeof(double));  // no padding: bytes are the six values
+  return std::memcmp(&a, &b, sizeof(Bounds)) == 0;
 }
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
@@ -92,6 +93,8 @@ JerkFilter::JerkFilter(double sample_time, const State& initial, Decision decisi
   if (!(sample_time > 0) || !std::isfinite(sample_time)) {
     throw std::invalid_argument("JerkFilter: sample_time must be positive and finite");
   }
+  half_T2_ = T_ * T_ / 2;
+  sixth_T3_ = T_ * T_ * T_ / 6;
   dead_beat_gain_ = dead_beat_gain(T_);
   // The gain's rounding, against the same computation in long double (whose own error is far
   // below the floor of 1e-13 taken here), relative to each column's largest entry.
@@ -127,7 +130,7 @@ bool JerkFilter::dead_beat_feasible(const std::array<double, 3>& jerks, const Re
   State s = state_;
   for (const double u : jerks) {
     if (!within(u, b.dddx_min, b.dddx_max)) return false;
-    s = integrate(s, u, T_);
+    s = integrate_one(s, u);
     if (!within(s.ddx, b.ddx_min, b.ddx_max) || !within(s.dx, b.dx_min, b.dx_max)) return false;
   }
   // The landing point is the reference three samples on; it must itself be viable.
@@ -155,8 +158,8 @@ std::array<double, 2> JerkFilter::four_sample_landing(const Reference& reference
     }
   };
   const Reference next_ref = advance(reference, T_);
-  State s0 = integrate(state_, 0.0, T_);
-  State s1 = integrate(state_, 1.0, T_);
+  State s0 = integrate_one(state_, 0.0);
+  State s1 = integrate_one(state_, 1.0);
   const auto jerks0 = dead_beat(s0.x - next_ref.r, s0.dx - next_ref.dr, s0.ddx - next_ref.ddr);
   const auto jerks1 = dead_beat(s1.x - next_ref.r, s1.dx - next_ref.dr, s1.ddx - next_ref.ddr);
   // The jerk bounds first: far from the reference they alone empty the interval.
@@ -165,8 +168,8 @@ std::array<double, 2> JerkFilter::four_sample_landing(const Reference& reference
   keep_within(s0.dx, s1.dx - s0.dx, b.dx_min, b.dx_max);
   keep_within(s0.ddx, s1.ddx - s0.ddx, b.ddx_min, b.ddx_max);
   for (int i = 0; i < 2; ++i) {  // the state after the last jerk is the reference itself
-    s0 = integrate(s0, jerks0[i], T_);
-    s1 = integrate(s1, jerks1[i], T_);
+    s0 = integrate_one(s0, jerks0[i]);
+    s1 = integrate_one(s1, jerks1[i]);
     keep_within(s0.dx, s1.dx - s0.dx, b.dx_min, b.dx_max);
     keep_within(s0.ddx, s1.ddx - s0.ddx, b.ddx_min, b.ddx_max);
   }
@@ -285,16 +288,25 @@ JerkInterval JerkFilter::viable_state_interval(const Bounds& b) {
   return m.interval;
 }
 
-bool JerkFilter::dead_beat_first_jerk_out(double e, double de, double dde, const Bounds& b) const {
-  // dead_beat(e, de, dde)[0], and the first test of dead_beat_feasible.
+bool JerkFilter::dead_beat_first_jerk_out(double e, double de, double dde, const BoundsTerms& t) const {
   const double u0 = dead_beat_gain_[0][0] * e + dead_beat_gain_[0][1] * de + dead_beat_gain_[0][2] * dde;
-  return !within(u0, b.dddx_min, b.dddx_max);
+  return !(u0 >= t.jerk_low && u0 <= t.jerk_high);
 }
 
-JerkFilter::FarTerms JerkFilter::far_terms(const Reference& r, double de, double dde, const Bounds& b) const {
+JerkFilter::BoundsTerms JerkFilter::bounds_terms(const Bounds& b) const {
+  const double J = std::max(-b.dddx_min, b.dddx_max);
+  // The guard (gain_error + 16 eps) S (1 + 2 J) <= J, as a limit on S with a margin for its
+  // own rounding; no far test at all for a degenerate jerk bound.
+  const double sum_limit = J >= 1e-9 ? J / ((gain_error_ + 16 * kEpsilon) * (1 + 2 * J)) * (1 - 1e-9) : -1;
+  return {b.dddx_min - precision::bound_slack_relative * std::max(1.0, std::abs(b.dddx_min)),
+          b.dddx_max + precision::bound_slack_relative * std::max(1.0, std::abs(b.dddx_max)),
+          std::max(1.0, J), 145.0 / 6 * (T_ * T_ * T_) * J, sum_limit};
+}
+
+JerkFilter::FarTerms JerkFilter::far_terms(const Reference& r, double de, double dde, const BoundsTerms& t) const {
   const double T = T_;
   const State& s = state_;
-  const double J = std::max({1.0, -b.dddx_min, b.dddx_max});
+  const double J = t.unit_jerk;
   const double a_dde = std::abs(s.ddx) + std::abs(r.ddr) + T * J;
   const double a_de = std::abs(s.dx) + std::abs(r.dr) + T * (std::abs(s.ddx) + std::abs(r.ddr)) + T * T * J;
   return {T * (4 * de + 8 * T * dde),
@@ -318,13 +330,10 @@ JerkFilter::FarTerms JerkFilter::far_terms(const Reference& r, double de, double
 // interval is empty, and so (each constraint only narrowing it) is four_sample_landing's.
 // Three samples: dead_beat_first_jerk_out decides those it skips exactly.
 // The rounding of E4 itself (e, de, dde and the sum) is within the 256 eps slack.
-bool JerkFilter::too_far_to_land(double e, double x, double r, const FarTerms& terms, const Bounds& b) const {
-  const double J = std::max(-b.dddx_min, b.dddx_max);
+bool JerkFilter::too_far_to_land(double e, double x, double r, const FarTerms& terms, const BoundsTerms& t) const {
   const double scale_e = std::abs(x) + std::abs(r) + terms.scale_e_rest;
-  const double sum = gain_column_max_[0] * scale_e + terms.sum_rest;
-  if (!(J >= 1e-9 && (gain_error_ + 16 * kEpsilon) * sum * (1 + 2 * J) <= J)) return false;
-  const double T3 = T_ * T_ * T_;
-  return std::abs(e + terms.e4_part) > 145.0 / 6 * T3 * J + 256 * kEpsilon * (scale_e + terms.slack_rest);
+  if (!(gain_column_max_[0] * scale_e + terms.sum_rest <= t.sum_limit)) return false;
+  return std::abs(e + terms.e4_part) > t.far_threshold + 256 * kEpsilon * (scale_e + terms.slack_rest);
 }
 
 double JerkFilter::decide(const Reference& reference, const Bounds& b) {
@@ -356,7 +365,7 @@ double JerkFilter::decide(const Reference& reference, const Bounds& b) {
   // The same decision; the memos are keyed on every input of what they hold.
   ReferenceMemo& m = reference_memo_;
   if (!(m.valid && same(m.dr, reference.dr) && same(m.ddr, reference.ddr) && same(m.bounds, b))) {
-    m = {reference.dr, reference.ddr, b, reference_feasible(reference, b), -1, true};
+    m = {reference.dr, reference.ddr, b, bounds_terms(b), reference_feasible(reference, b), -1, true};
   }
   if (m.feasible && on_reference(e, de, dde, reference, T_)) {
     if (m.zero_jerk_viable < 0) m.zero_jerk_viable = zero_jerk_viable() ? 1 : 0;
@@ -365,13 +374,13 @@ double JerkFilter::decide(const Reference& reference, const Bounds& b) {
       return 0;
     }
   }
-  if (!dead_beat_first_jerk_out(e, de, dde, b)) {
+  if (!dead_beat_first_jerk_out(e, de, dde, m.terms)) {
     if (const auto landing = dead_beat(e, de, dde); dead_beat_feasible(landing, reference, b)) {
       return std::clamp(landing[0], b.dddx_min, b.dddx_max);
     }
   }
-  const FarTerms far = far_terms(reference, de, dde, b);
-  if (!too_far_to_land(e, state_.x, reference.r, far, b)) {
+  const FarTerms far = far_terms(reference, de, dde, m.terms);
+  if (!too_far_to_land(e, state_.x, reference.r, far, m.terms)) {
     if (const auto first = four_sample_landing(reference, b); first[0] <= first[1]) {
       return std::clamp(surface_jerk(reference, b), first[0], first[1]);
     }
@@ -397,9 +406,12 @@ bool JerkFilter::cruise(const Reference& reference, const Bounds& b, double& jer
   }
   const double e = state_.x - reference.r;
   if (c.feasible && on_reference(e, c.de, c.dde, reference, T_)) return false;
+  // The reference memo is the one of this key: decide() made it for the cruise sample, and
+  // nothing has replaced it since (any other decision invalidates the cruise).
+  const BoundsTerms& t = reference_memo_.terms;
   const double u0 = dead_beat_gain_[0][0] * e + c.u0_de + c.u0_dde;
-  if (within(u0, b.dddx_min, b.dddx_max)) return false;
-  if (!too_far_to_land(e, state_.x, reference.r, c.far, b)) return false;
+  if (u0 >= t.jerk_low && u0 <= t.jerk_high) return false;
+  if (!too_far_to_land(e, state_.x, reference.r, c.far, t)) return false;
   const double sigma_tolerance = precision::snap_ulps * std::numeric_limits<double>::epsilon() *
                                  std::max({1.0, std::abs(reference.r), std::abs(state_.x)});
   const double f = e + c.e1_part + c.offset;
@@ -410,15 +422,34 @@ bool JerkFilter::cruise(const Reference& reference, const Bounds& b, double& jer
 
 Sample JerkFilter::step(const Reference& reference, const Bounds& b) {
   double jerk = 0;
-  if (fast_ && cruise(reference, b, jerk)) {
-    ++cruise_samples_;
-  } else {
-    cruise_.valid = false;
-    jerk = decide(reference, b);
+  if (fast_) {
+    if (cruise(reference, b, jerk)) {
+      // The jerk was zeroed (or not) when the cruise was recorded: the same test on the same
+      // jerk and bounds.
+      ++cruise_samples_;
+      const Sample out{state_, jerk};
+      state_ = integrate_one(state_, jerk);
+      return out;
+    }
+    // Resting on the reference: decide()'s first branch, with the memo of what depends only on
+    // (dr, ddr, bounds) found true.
+    const ReferenceMemo& m = reference_memo_;
+    if (m.valid && m.feasible && m.zero_jerk_viable > 0 && same(m.dr, reference.dr) && same(m.ddr, reference.ddr) &&
+        same(m.bounds, b) &&
+        on_reference(state_.x - reference.r, state_.dx - reference.dr, state_.ddx - reference.ddr, reference, T_)) {
+      cruise_.valid = false;
+      state_ = {reference.r, reference.dr, reference.ddr};
+      const Sample out{state_, 0.0};
+      state_ = integrate_one(state_, 0.0);
+      return out;
+    }
   }
+  cruise_.valid = false;
+  jerk = decide(reference, b);
   if (std::abs(jerk) < precision::zero_jerk_relative * (b.dddx_max - b.dddx_min)) jerk = 0;
+  if (cruise_.valid) cruise_.jerk = jerk;  // recorded by decide(): keep it zeroed as output
   const Sample out{state_, jerk};
-  state_ = integrate(state_, jerk, T_);
+  state_ = integrate_one(state_, jerk);
   return out;
 }
 

@@ -88,6 +88,13 @@ class JerkFilter final : public TrajectoryFilter {
   } last_stop_;
   std::array<std::array<double, 3>, 3> dead_beat_gain_{};  // -[A²B AB B]⁻¹ A³
 
+  // integrate(s, jerk, T_), bit for bit, with its constants T^2/2 and T^3/6 computed once.
+  State integrate_one(const State& s, double jerk) const {
+    return {s.x + T_ * s.dx + half_T2_ * s.ddx + sixth_T3_ * jerk, s.dx + T_ * s.ddx + half_T2_ * jerk,
+            s.ddx + T_ * jerk};
+  }
+  double half_T2_ = 0, sixth_T3_ = 0;
+
   // The jerk of the whole decision, before the rounding residue is zeroed.
   double decide(const Reference& reference, const Bounds& bounds);
   // Decision::fast only: the cruise decision again, or false (then decide()).
@@ -99,11 +106,20 @@ class JerkFilter final : public TrajectoryFilter {
     double sum_rest = 0;      // S - g_e a_e
     double slack_rest = 0;    // T a_de + T^2 a_dde
   };
-  FarTerms far_terms(const Reference& reference, double de, double dde, const Bounds& bounds) const;
+  // What depends only on the bounds (and T): computed when the reference memo is.
+  struct BoundsTerms {
+    double jerk_low = 0, jerk_high = 0;  // within()'s limits for a jerk
+    double unit_jerk = 1;                // max(1, J), J the larger jerk bound
+    double far_threshold = 0;            // 145/6 T^3 J
+    double sum_limit = 0;                // too_far_to_land's guard: S at most this
+  };
+  BoundsTerms bounds_terms(const Bounds& bounds) const;
+  FarTerms far_terms(const Reference& reference, double de, double dde, const BoundsTerms& terms) const;
   // Proven: no four-sample landing within the jerk bounds exists from this error
   // (four_sample_landing would return an empty interval).
-  bool too_far_to_land(double e, double x, double r, const FarTerms& terms, const Bounds& bounds) const;
-  bool dead_beat_first_jerk_out(double e, double de, double dde, const Bounds& bounds) const;
+  bool too_far_to_land(double e, double x, double r, const FarTerms& terms, const BoundsTerms& bounds) const;
+  // dead_beat(e, de, dde)[0] outside the jerk bounds: the first test of dead_beat_feasible.
+  bool dead_beat_first_jerk_out(double e, double de, double dde, const BoundsTerms& bounds) const;
   JerkInterval viable_state_interval(const Bounds& bounds);
 
   bool fast_ = true;
@@ -117,6 +133,7 @@ class JerkFilter final : public TrajectoryFilter {
   struct ReferenceMemo {
     double dr = 0, ddr = 0;
     Bounds bounds;
+    BoundsTerms terms;
     bool feasible = false;
     signed char zero_jerk_viable = -1;  // -1: not evaluated
     bool valid = false;
