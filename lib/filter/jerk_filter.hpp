@@ -31,7 +31,11 @@
 // full-bound jerk toward it, and a next sample with the same velocity, acceleration,
 // reference slope and curvature and bounds: at a velocity bound, at a jerk or acceleration
 // bound with the state unchanged, toward a far reference) re-checks only what depends on the
-// position. Decision::full runs the whole decision every sample (for tests).
+// position; so does resting on the reference (the on-reference test, with the feasibility and
+// zero-jerk viability of the same reference slope, curvature and bounds remembered). Riding
+// the braking surface is not shortcut: whether the state is still on it to the tolerance needs
+// the stop's offset, whose rounding cannot be predicted. Decision::full runs the whole
+// decision every sample (for tests).
 
 #include <array>
 

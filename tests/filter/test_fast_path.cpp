@@ -2,8 +2,10 @@
 // (Decision::full): the same inputs, the same outputs and state bit for bit, on random
 // transients whose bounds and references change at random samples.
 
+#include <atomic>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 
@@ -11,6 +13,17 @@
 
 #include "filter/jerk_filter.hpp"
 #include "random_cases.hpp"
+
+// Every malloc of this program is counted (glibc: forwarding to __libc_malloc); operator new
+// goes through malloc too.
+namespace {
+constinit std::atomic<long> allocations{0};
+}
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* malloc(std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
 
 namespace tss::filter {
 namespace {
@@ -107,6 +120,33 @@ TEST(FilterFastPath, EqualsTheFullDecisionWhileCruisingAndResting) {
     cruise += fast.cruise_samples();
   }
   EXPECT_GT(cruise, 20000);
+}
+
+// step() allocates nothing, on either decision, through transients, cruise, rest and resets.
+TEST(FilterFastPath, StepAllocatesNothing) {
+  testing::CaseGenerator generator(3);
+  long steps = 0, during = 0;
+  for (int i = 0; i < 50; ++i) {
+    const testing::Case c = generator.draw(20);
+    JerkFilter fast(0.001, c.start);
+    JerkFilter full(0.001, c.start, JerkFilter::Decision::full);
+    Reference ref = c.reference;
+    const long before = allocations.load();
+    for (int k = 0; k < 4000; ++k) {
+      if (k == 2000) ref = {ref.r, 2 * c.bounds.dx_max, 0};
+      if (k == 3500) {
+        fast.reset(c.start);
+        full.reset(c.start);
+      }
+      fast.step(ref, c.bounds);
+      full.step(ref, c.bounds);
+      ref = advance(ref, 0.001);
+      steps += 2;
+    }
+    during += allocations.load() - before;
+  }
+  EXPECT_EQ(during, 0) << "over " << steps << " steps";
+  EXPECT_GT(allocations.load(), 0) << "the counter counts (the test framework allocates)";
 }
 
 }  // namespace
