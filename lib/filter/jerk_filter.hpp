@@ -1,5 +1,5 @@
 #pragma once
-// The discrete-time jerk-limited filter of thesis ch.1 (DESIGN.md §2).
+// The discrete-time jerk-limited filter of thesis ch.1 (docs/filter.md#the-step-in-order).
 //
 // Tracks a reference made of steps, ramps and parabolas in minimum time under asymmetric,
 // time-varying bounds on velocity, acceleration and jerk, with a zero-order-hold jerk.

@@ -1,5 +1,5 @@
 #pragma once
-// The fastest discrete-time stop (DESIGN.md §2): how far the error e = x - r still moves while
+// The fastest discrete-time stop (docs/filter.md#discrete-braking-surface): how far the error e = x - r still moves while
 // (de, dde) is brought to (0, 0) as fast as the jerk and acceleration bounds allow, with the
 // jerk held over each period T.
 //

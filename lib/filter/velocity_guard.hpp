@@ -1,5 +1,6 @@
 #pragma once
-// Which jerks keep the next sample's velocity and acceleration viable (DESIGN.md §2, property 2).
+// Which jerks keep the next sample's velocity and acceleration viable (docs/filter.md#viability-in-discrete-time,
+// docs/filter.md#required-properties property 2).
 //
 // A state (v, a) is viable for the upper velocity bound R+ when braking at the full jerk U-
 // (and one final partial jerk) brings the acceleration to zero with v <= R+ at every sample;

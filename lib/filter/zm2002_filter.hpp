@@ -1,5 +1,5 @@
 #pragma once
-// Baseline for the comparisons (DESIGN.md §3, thesis Table 1.1 / Fig. 1.16): the continuous-time
+// Baseline for the comparisons (docs/filter.md#baseline-zm2002, thesis Table 1.1 / Fig. 1.16): the continuous-time
 // third-order variable-structure law of Zanasi and Morselli (IEEE CCA 2002), sampled at T.
 // It is known to chatter and to overshoot the bounds slightly; it is kept here only so the
 // proposed filter can be compared against it on the same input.
@@ -8,7 +8,7 @@
 //   y = (x - r)/U, y' = (dx - dr)/U, y'' = (ddx - ddr)/U,
 //   velocity bounds  y'_m = (dx_min - dr)/U,   y'_M = (dx_max - dr)/U,
 //   acceleration     y''_m = (ddx_min - ddr)/U, y''_M = (ddx_max - ddr)/U,
-// and the jerk u in {-U, 0, +U} given by the formulas of DESIGN.md §3 with sgn(0) = 0.
+// and the jerk u in {-U, 0, +U} given by the formulas of docs/filter.md#baseline-zm2002 with sgn(0) = 0.
 // U = min(-dddx_min, dddx_max), so an asymmetric jerk bound is never exceeded.
 // The nu+ (nu-) surface is used only when y''_M (y''_m) is non-zero: at zero it is undefined
 // (division by the bound), and the law falls back to sigma.

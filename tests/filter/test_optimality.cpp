@@ -1,4 +1,4 @@
-// Minimum time, judged by the optimality oracle (DESIGN.md §2): over seeded random cases the
+// Minimum time, judged by the optimality oracle (docs/filter.md#optimality-oracle): over seeded random cases the
 // proposed filter lands on the reference in the LP's minimum number of samples N*, or one more.
 //
 // Why one more is allowed: the LP bounds the velocity only at the samples, and in a few cases
@@ -20,7 +20,7 @@
 namespace tss::filter {
 namespace {
 
-constexpr double kT = 0.01;        // DESIGN.md §2: keeps N small for the LP
+constexpr double kT = 0.01;        // docs/filter.md#optimality-oracle: keeps N small for the LP
 constexpr int kHorizon = 1500;     // samples
 constexpr int kCases = 1000;
 constexpr double kBoundTolerance = 1e-9;  // the oracle's own relaxation of every bound

@@ -1,4 +1,4 @@
-// The properties of DESIGN.md §2, each checked on every sample of 100k seeded random cases
+// The properties of docs/filter.md#required-properties, each checked on every sample of 100k seeded random cases
 // (starts at rest and in motion, steps, ramps and parabolas, asymmetric bounds).
 
 #include <cmath>

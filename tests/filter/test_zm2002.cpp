@@ -1,4 +1,4 @@
-// The baseline filter reproduces the behaviour DESIGN.md §3 documents for it: it converges,
+// The baseline filter reproduces the behaviour docs/filter.md#baseline-zm2002 documents for it: it converges,
 // overshoots the velocity and acceleration bounds slightly, and chatters.
 
 #include <gtest/gtest.h>
