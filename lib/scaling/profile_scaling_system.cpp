@@ -60,6 +60,11 @@ void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
     effective_.torque_rate_min[i] = limits.torque_rate_min[i] + rate_reserve;
     effective_.torque_rate_max[i] = limits.torque_rate_max[i] - rate_reserve;
   }
+  plan();
+}
+
+void ProfileScalingSystem::plan() {
+  planned_disturbance_ = disturbance_;
   // The estimator's high-speed cap (bounds_estimator.hpp (a)) at rest on every node: where the
   // jerk and torque-rate limits leave no room at speed, the profile stays below it.
   std::vector<double> ceiling(static_cast<std::size_t>(table_.intervals()) + 1);
@@ -232,6 +237,17 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
       disturbance_[i] += alpha * (input.previous_torque[i] - model - disturbance_[i]);
     }
     narrow_torque_limits();
+    // The profile assumed the disturbance of when it was made, for the rest of the path: made
+    // again once it has moved by kReplanShare of a torque limit.
+    const JointLimits& in_force = *limits_in_force_;
+    for (Eigen::Index i = 0; i < disturbance_.size(); ++i) {
+      const double scale = std::max(std::abs(in_force.torque_min[i]), std::abs(in_force.torque_max[i]));
+      if (std::abs(disturbance_[i] - planned_disturbance_[i]) > kReplanShare * scale) {
+        plan();
+        ++replans_;
+        break;
+      }
+    }
   }
   last_state_ = now;
   filter::Bounds bounds = bounds_now(now);

@@ -66,10 +66,14 @@ class ProfileScalingSystem final : public path::ParameterSource {
   path::SourceOutput next(const path::SourceInput& input) override;
 
   const SpeedProfile& profile() const { return profile_; }
+  // How often the profile was made again because the measured disturbance moved.
+  long replans() const { return replans_; }
 
  private:
   // The limits less the reserve, and the profile for them.
   void adopt_limits(const JointLimits& limits);
+  // The speed profile and the target speeds for effective_ (and the disturbance in it now).
+  void plan();
   // effective_'s torque range: the limits in force less the reserve and the disturbance.
   void narrow_torque_limits();
   // Step 1 at a state: the estimator's intervals with the torque of the table.
@@ -110,6 +114,9 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // The torque the loop commanded beyond the model of the commanded motion (friction, model
   // error, the slow part of the feedback), low-passed so that the noise is not followed [N m].
   Eigen::VectorXd disturbance_;
+  Eigen::VectorXd planned_disturbance_;  // disturbance_ when the profile was made
+  long replans_ = 0;
+  static constexpr double kReplanShare = 0.02;
   filter::State last_state_;
 };
 

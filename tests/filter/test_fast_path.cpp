@@ -15,7 +15,8 @@
 #include "random_cases.hpp"
 
 // Every malloc of this program is counted (glibc: forwarding to __libc_malloc); operator new
-// goes through malloc too.
+// goes through malloc too. Not with the sanitizers, whose own malloc this would bypass.
+#ifndef TSS_NO_MALLOC_COUNT
 namespace {
 constinit std::atomic<long> allocations{0};
 }
@@ -24,6 +25,7 @@ extern "C" void* malloc(std::size_t size) {
   allocations.fetch_add(1, std::memory_order_relaxed);
   return __libc_malloc(size);
 }
+#endif
 
 namespace tss::filter {
 namespace {
@@ -123,6 +125,7 @@ TEST(FilterFastPath, EqualsTheFullDecisionWhileCruisingAndResting) {
 }
 
 // step() allocates nothing, on either decision, through transients, cruise, rest and resets.
+#ifndef TSS_NO_MALLOC_COUNT
 TEST(FilterFastPath, StepAllocatesNothing) {
   testing::CaseGenerator generator(3);
   long steps = 0, during = 0;
@@ -148,6 +151,7 @@ TEST(FilterFastPath, StepAllocatesNothing) {
   EXPECT_EQ(during, 0) << "over " << steps << " steps";
   EXPECT_GT(allocations.load(), 0) << "the counter counts (the test framework allocates)";
 }
+#endif
 
 }  // namespace
 }  // namespace tss::filter
