@@ -23,3 +23,10 @@ add_executable(tss_test_topp_tests toppra_test.cpp uniform_slowdown_test.cpp)
 target_link_libraries(tss_test_topp_tests PRIVATE tss_test_topp tss_control GTest::gtest_main)
 target_compile_definitions(tss_test_topp_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tss_test_topp_tests PROPERTIES TIMEOUT 300)
+
+# Both TSS methods against the oracle and the fastest uniform slow-down on every scenario pair:
+# a printed table, sanity assertions only.
+add_executable(tss_time_optimality_tests time_optimality_test.cpp)
+target_link_libraries(tss_time_optimality_tests PRIVATE tss_test_topp tss_simulation tss_runner GTest::gtest_main)
+target_compile_definitions(tss_time_optimality_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tss_time_optimality_tests PROPERTIES TIMEOUT 600)
