@@ -183,6 +183,15 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   const double near = std::clamp(1 - std::abs(now.dx - target_speed_) / (0.1 * target_speed_ + 1e-9), 0.0, 1.0);
   const double ddr = near * std::clamp(target_ddu_now_, 0.5 * bounds.ddx_min, 0.5 * bounds.ddx_max);
   const filter::StopLimits limits{bounds.dddx_max, -bounds.dddx_min, bounds.ddx_max - ddr, ddr - bounds.ddx_min};
+  // Within a band about the target the state itself is the reference (the filter holds its u''
+  // with zero jerk): re-landing every period on a reference that curves would flip the jerk's
+  // sign sample after sample; outside the band the filter lands back on the target.
+  const double speed_band = kBand * std::max(target_speed_, 0.1);
+  const double acceleration_band = kBand * 10 * (bounds.ddx_max - bounds.ddx_min) / 2;
+  // (Below the target only: the target is the most the path allows.)
+  if (now.dx <= target_speed_ && now.dx >= target_speed_ - speed_band && std::abs(now.ddx - ddr) <= acceleration_band) {
+    return {now.x, now.dx, now.ddx};
+  }
   const filter::Stop stop = filter::fastest_stop(now.dx - target_speed_, now.ddx - ddr, limits, T);
   return {now.x + stop.offset, target_speed_, ddr};
 }
@@ -204,8 +213,14 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   }
   // The speed the path allows from here (the profile, with the jerk-limited brake): the target
   // of the speed reference (next()).
+  // The targets assume a brake that starts at u'' = 0; from a positive u'' the speed still rises
+  // by ddu^2 / (2 j) over the distance du ddu / j while u'' is brought to zero at j.
+  const double release_jerk = -kBrakeShare * bounds.dddx_min;
+  const double rise = ddu > 0 ? ddu * ddu / (2 * release_jerk) : 0.0;
+  const double release_distance = ddu > 0 ? du * ddu / release_jerk : 0.0;
   const auto [speed, acceleration] = target_at(u);
-  target_speed_ = std::min({estimate.velocity_bound, estimate.speed_cap, speed});
+  const double after_release = target_at(std::min(path_->length(), u + release_distance)).first - rise;
+  target_speed_ = std::min({estimate.velocity_bound, estimate.speed_cap, speed, std::max(0.0, after_release)});
   target_ddu_now_ = acceleration;
   // The profile was made for the limits less the reserve; the measured disturbance has moved the
   // torque limits since. The estimator's high-speed cap at points ahead, within the distance a
@@ -239,12 +254,15 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     narrow_torque_limits();
     // The profile assumed the disturbance of when it was made, for the rest of the path: made
     // again once it has moved by kReplanShare of a torque limit.
+    // At most once per kReplanInterval, which bounds its cost on average.
     const JointLimits& in_force = *limits_in_force_;
-    for (Eigen::Index i = 0; i < disturbance_.size(); ++i) {
+    for (Eigen::Index i = 0; i < disturbance_.size() && input.t >= last_plan_time_ + kReplanInterval; ++i) {
+      // (And by more than the feedback reserve: the low-passed noise alone does not re-make it.)
       const double scale = std::max(std::abs(in_force.torque_min[i]), std::abs(in_force.torque_max[i]));
-      if (std::abs(disturbance_[i] - planned_disturbance_[i]) > kReplanShare * scale) {
+      if (std::abs(disturbance_[i] - planned_disturbance_[i]) > std::max(kReplanShare * scale, reserve_.torque[i])) {
         plan();
         ++replans_;
+        last_plan_time_ = input.t;
         break;
       }
     }

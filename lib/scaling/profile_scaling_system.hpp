@@ -109,6 +109,8 @@ class ProfileScalingSystem final : public path::ParameterSource {
   std::vector<double> target_x_, target_ddu_;
   // Share of the current S-, U- that the brake in the target speed assumes.
   static constexpr double kBrakeShare = 0.8;
+  // The speed reference's band: this share of the target speed, ten times it of S's half-width.
+  static constexpr double kBand = 0.002;
   // Points ahead at which the high-speed cap with the measured disturbance is checked.
   static constexpr int kAheadPoints = 4;
   // The torque the loop commanded beyond the model of the commanded motion (friction, model
@@ -117,6 +119,8 @@ class ProfileScalingSystem final : public path::ParameterSource {
   Eigen::VectorXd planned_disturbance_;  // disturbance_ when the profile was made
   long replans_ = 0;
   static constexpr double kReplanShare = 0.02;
+  static constexpr double kReplanInterval = 0.05;  // [s]
+  double last_plan_time_ = 0;  // [s]
   filter::State last_state_;
 };
 

@@ -139,20 +139,20 @@ INSTANTIATE_TEST_SUITE_P(BothArms, ScalingPair,
                                            "planar2-recovery", "puma560-torque", "puma560-jerk",
                                            "puma560-limit-change", "puma560-cyclic", "puma560-recovery"));
 
-// The profile method (scaling_options.method: profile) on the same pairs. Asserted: u never
-// goes back (beyond rounding), is never more than 1e-4 ahead of u_d (7.2e-5 measured on
-// puma560-torque), and does not creep: once within 1e-3 of u_f with 0.5 s of the run left, it
-// ends exactly on u_f. Limit excess, the state outside the bounds handed to the filter (2.11)
-// and the jerk's sign changes are printed as measured (docs/tss.md#what-holds-and-what-does-not);
-// the kinematic excess is asserted at its measured worst, 0.18 of the limit on puma560-cyclic,
-// so that a regression shows.
-TEST_P(ScalingPair, ProfileMethodIsMonotoneAndEndsExactly) {
+// The profile method (scaling_options.method: profile) on the same pairs. Asserted: kinematic
+// limits on every sample within 2e-6 of the limit (1.2e-6 measured, velocity on
+// puma560-limit-change), u never goes back (beyond rounding), is never more than 1e-4 ahead of
+// u_d (5.1e-5 measured on puma560-torque), and does not creep: once within 1e-3 of u_f with 0.5 s
+// of the run left, it ends exactly on u_f. Torque, the state outside the bounds handed to the
+// filter (2.11) and the jerk's sign changes are printed as measured
+// (docs/tss.md#what-holds-and-what-does-not).
+TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
   const std::filesystem::path dir = TSS_SOURCE_DIR "/scenarios/manipulator";
   auto s = load(dir / (GetParam() + "-scaled.yaml"));
   s.scaling_settings.method = ScalingMethod::profile;
   const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
   const io::Trace& t = run.trace;
-  const Excess kinematic = judge(s, t, 0.18, 1e9, 1e9);
+  const Excess kinematic = judge(s, t, 2e-6, 1e9, 1e9);
   EXPECT_LE(kinematic.worst, 0) << kinematic.where;
   const Excess raw = judge(s, t, 0, 0, 0);
   const std::size_t u = t.column_index("u"), u_d = t.column_index("u_d"), du = t.column_index("du");
