@@ -10,9 +10,7 @@
 
 namespace tss::simulation {
 
-namespace {
-
-scaling::JointLimits to_vectors(const scenario::JointLimits& in) {
+scaling::JointLimits to_scaling_limits(const scenario::JointLimits& in) {
   const auto n = static_cast<Eigen::Index>(in.velocity.size());
   scaling::JointLimits out;
   const auto split = [n](const scenario::JointLimits::Intervals& intervals, Eigen::VectorXd& lo, Eigen::VectorXd& hi) {
@@ -29,14 +27,12 @@ scaling::JointLimits to_vectors(const scenario::JointLimits& in) {
   return out;
 }
 
-}  // namespace
-
 std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& s) {
   // The schedule as vectors, converted once: the control loop must not allocate.
   auto schedule = std::make_shared<std::vector<std::pair<double, scaling::JointLimits>>>();
   try {
-    schedule->emplace_back(0.0, to_vectors(s.limits));
-    for (const auto& change : s.limit_changes) schedule->emplace_back(change.t, to_vectors(change.limits));
+    schedule->emplace_back(0.0, to_scaling_limits(s.limits));
+    for (const auto& change : s.limit_changes) schedule->emplace_back(change.t, to_scaling_limits(change.limits));
   } catch (const std::invalid_argument& error) {
     throw io::InputError({s.file.string(), 0, 0}, "limits", error.what());
   }

@@ -56,24 +56,6 @@ scenario::ManipulatorScenario load(const std::filesystem::path& file) {
   return scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
 }
 
-// As lib/simulation/trajectory_scaling.cpp converts them.
-scaling::JointLimits to_vectors(const scenario::JointLimits& in) {
-  const auto n = static_cast<Eigen::Index>(in.velocity.size());
-  scaling::JointLimits out;
-  const auto split = [n](const scenario::JointLimits::Intervals& intervals, Eigen::VectorXd& lo, Eigen::VectorXd& hi) {
-    lo.resize(n);
-    hi.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) std::tie(lo[i], hi[i]) = intervals[static_cast<std::size_t>(i)];
-  };
-  split(in.velocity, out.velocity_min, out.velocity_max);
-  split(in.acceleration, out.acceleration_min, out.acceleration_max);
-  split(in.jerk, out.jerk_min, out.jerk_max);
-  split(in.torque, out.torque_min, out.torque_max);
-  split(in.torque_rate, out.torque_rate_min, out.torque_rate_max);
-  scaling::validate(out, n);
-  return out;
-}
-
 // Every later limit interval within the one in force at t = 0: the oracle's limits are then the
 // widest ever in force, and its time a lower bound for the whole run.
 bool initial_limits_are_widest(const scenario::ManipulatorScenario& s) {
@@ -197,7 +179,7 @@ TEST(TimeOptimality, BothMethodsAgainstTheOracleAndTheUniformSlowdown) {
     const bool bound_holds = initial_limits_are_widest(scaled);
 
     control::ControllerDynamics model(*scaled.model, scaled.controller);
-    const ToppraResult oracle = toppra(*scaled.path, model, to_vectors(scaled.limits), kOracleIntervals);
+    const ToppraResult oracle = toppra(*scaled.path, model, simulation::to_scaling_limits(scaled.limits), kOracleIntervals);
     if (oracle.status != ToppraStatus::ok) {
       if (cyclic) {
         skipped.push_back(name + " (cyclic path; the oracle failed: " +
