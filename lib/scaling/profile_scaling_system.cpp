@@ -88,10 +88,11 @@ void ProfileScalingSystem::plan() {
       there.dddx_min = std::max(there.dddx_min, intervals_at(u, v, ddu).bounds.dddx_min);
     }
     // The brake from a speed s covers about s tau by time tau, so the largest s that it keeps under
-    // the profile is a fixed point: bisection on s in [0, v] (feasible speeds form an interval).
+    // the profile is a fixed point: bisection on s in [0, v] (feasible speeds form an interval),
+    // to 1e-6 of v.
     double lo = 0, hi = v;
     if (profile_speed_ahead(u, hi, 0.0, there, kBrakeShare) < hi) {
-      for (int k = 0; k < 40 && hi - lo > 1e-9 * hi; ++k) {
+      for (int k = 0; k < 20 && hi - lo > 1e-6 * hi; ++k) {
         const double mid = 0.5 * (lo + hi);
         (profile_speed_ahead(u, mid, 0.0, there, kBrakeShare) >= mid ? lo : hi) = mid;
       }
