@@ -26,4 +26,6 @@ target_link_libraries(tss_hostile_input_tests PRIVATE tss_io GTest::gtest_main)
 target_include_directories(tss_hostile_input_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tss_hostile_input_tests PRIVATE TSS_BINARY="$<TARGET_FILE:tss>")
 add_dependencies(tss_hostile_input_tests tss)
-gtest_discover_tests(tss_hostile_input_tests)
+# Some cases render (--video) with OSMesa: the same leak suppressions as above.
+gtest_discover_tests(tss_hostile_input_tests PROPERTIES ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")
