@@ -4,29 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scaling/interval.hpp"
 #include "scaling/speed_cap.hpp"
 
 namespace tss::scaling {
 
 namespace {
-
-// An interval on one derivative of u, narrowed by constraints coef x + offset in [lower, upper].
-struct Interval {
-  double lo, hi;
-  bool violated = false;  // a constraint with coef = 0 is already outside its limits
-
-  void intersect(double coef, double offset, double lower, double upper) {
-    if (coef > 0) {
-      lo = std::max(lo, (lower - offset) / coef);
-      hi = std::min(hi, (upper - offset) / coef);
-    } else if (coef < 0) {
-      lo = std::max(lo, (upper - offset) / coef);
-      hi = std::min(hi, (lower - offset) / coef);
-    } else if (offset < lower || offset > upper) {
-      violated = true;
-    }
-  }
-};
 
 // Treatment (b): keep every feasible value and always allow the reserve on the negative side,
 // and a non-negative (acceleration) or the reserve (jerk) on the positive side.

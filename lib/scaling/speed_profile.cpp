@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <limits>
+
+#include "scaling/interval.hpp"
 
 namespace tss::scaling {
 
@@ -21,19 +22,6 @@ void narrow(double lo, double hi, double margin, double& out_lo, double& out_hi)
   const double m = margin * std::max(std::abs(lo), std::abs(hi));
   out_lo = lo + m;
   out_hi = hi - m;
-}
-
-// Tightens [L, H] on u'' by lo <= k u'' + offset <= hi.
-void intersect(double k, double offset, double lo, double hi, double& L, double& H) {
-  if (k > 0) {
-    L = std::max(L, (lo - offset) / k);
-    H = std::min(H, (hi - offset) / k);
-  } else if (k < 0) {
-    L = std::max(L, (hi - offset) / k);
-    H = std::min(H, (lo - offset) / k);
-  } else if (offset < lo || offset > hi) {
-    L = std::numeric_limits<double>::infinity();
-  }
 }
 
 }  // namespace
@@ -65,14 +53,13 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
     }
     const double next = xbar_[static_cast<std::size_t>(i) + 1];
     const auto feasible = [&](double x) {
-      double L = std::max(-options.max_acceleration, -x / (2 * h));
-      double H = std::min(options.max_acceleration, (next - x) / (2 * h));
+      Interval ddu{std::max(-options.max_acceleration, -x / (2 * h)), std::min(options.max_acceleration, (next - x) / (2 * h))};
       const double speed = std::sqrt(x);
       for (const JointRow& r : rows) {
-        intersect(r.df, r.ddf * x, r.acc_lo, r.acc_hi, L, H);
-        intersect(r.a, r.b * x + r.d * speed + r.c, r.tau_lo, r.tau_hi, L, H);
+        ddu.intersect(r.df, r.ddf * x, r.acc_lo, r.acc_hi);
+        ddu.intersect(r.a, r.b * x + r.d * speed + r.c, r.tau_lo, r.tau_hi);
       }
-      return L <= H;
+      return ddu.feasible();
     };
     double x = 0;
     if (feasible(x_top)) {

@@ -14,6 +14,7 @@ gtest_discover_tests(tss_filter_property_tests PROPERTIES TIMEOUT 600)
 # The fast path against the full decision, bit for bit.
 add_executable(tss_filter_fast_path_tests test_fast_path.cpp)
 target_link_libraries(tss_filter_fast_path_tests PRIVATE tss_filter GTest::gtest_main)
+target_include_directories(tss_filter_fast_path_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 if(TSS_SANITIZE)
   target_compile_definitions(tss_filter_fast_path_tests PRIVATE TSS_NO_MALLOC_COUNT)  # ASan has its own malloc
 endif()

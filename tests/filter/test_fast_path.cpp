@@ -2,7 +2,6 @@
 // (Decision::full): the same inputs, the same outputs and state bit for bit, on random
 // transients whose bounds and references change at random samples.
 
-#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -14,17 +13,9 @@
 #include "filter/jerk_filter.hpp"
 #include "random_cases.hpp"
 
-// Every malloc of this program is counted (glibc: forwarding to __libc_malloc); operator new
-// goes through malloc too. Not with the sanitizers, whose own malloc this would bypass.
+// Every malloc of this program is counted, but not with the sanitizers.
 #ifndef TSS_NO_MALLOC_COUNT
-namespace {
-constinit std::atomic<long> allocations{0};
-}
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* malloc(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
+#include "support/malloc_counter.hpp"
 #endif
 
 namespace tss::filter {
@@ -134,7 +125,7 @@ TEST(FilterFastPath, StepAllocatesNothing) {
     JerkFilter fast(0.001, c.start);
     JerkFilter full(0.001, c.start, JerkFilter::Decision::full);
     Reference ref = c.reference;
-    const long before = allocations.load();
+    const long before = tss::test::malloc_calls.load();
     for (int k = 0; k < 4000; ++k) {
       if (k == 2000) ref = {ref.r, 2 * c.bounds.dx_max, 0};
       if (k == 3500) {
@@ -146,10 +137,10 @@ TEST(FilterFastPath, StepAllocatesNothing) {
       ref = advance(ref, 0.001);
       steps += 2;
     }
-    during += allocations.load() - before;
+    during += tss::test::malloc_calls.load() - before;
   }
   EXPECT_EQ(during, 0) << "over " << steps << " steps";
-  EXPECT_GT(allocations.load(), 0) << "the counter counts (the test framework allocates)";
+  EXPECT_GT(tss::test::malloc_calls.load(), 0) << "the counter counts (the test framework allocates)";
 }
 #endif
 

@@ -12,6 +12,7 @@ gtest_discover_tests(tss_scaling_tests)
 if(NOT TSS_SANITIZE)
   add_executable(tss_scaling_allocation_tests no_allocation_test.cpp)
   target_link_libraries(tss_scaling_allocation_tests PRIVATE tss_scaling GTest::gtest_main)
+  target_include_directories(tss_scaling_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(tss_scaling_allocation_tests)
 endif()
 

@@ -1,11 +1,9 @@
 // (v) TorqueAlongPathBuilder::build and BoundsEstimator::estimate allocate nothing once
-// constructed. Eigen allocates with std::malloc, not operator new, so this program
-// interposes malloc itself (glibc: forwarding to __libc_malloc) and counts every call;
-// operator new goes through malloc too.
+// constructed. Eigen allocates with std::malloc, not operator new, so this program counts
+// every malloc (support/malloc_counter.hpp).
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstddef>
 #include <random>
 
@@ -13,16 +11,8 @@
 #include "models.hpp"
 #include "paths.hpp"
 #include "scaling/bounds_estimator.hpp"
+#include "support/malloc_counter.hpp"
 
-namespace {
-constinit std::atomic<long> allocations{0};
-}
-
-extern "C" void* __libc_malloc(std::size_t size);
-extern "C" void* malloc(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
 
 namespace tss::scaling {
 namespace {
@@ -39,7 +29,7 @@ long allocations_per_run(Eigen::Index n, Model& model) {
   test::Storage storage(n);
   auto& [t, p, st] = storage;
   double sink = 0;
-  const long before = allocations.load();
+  const long before = tss::test::malloc_calls.load();
   for (int k = 0; k < 200; ++k) {
     const double u = 0.01 * k, du = 0.02 * k, ddu = 1.0;
     path.at(u, p);
@@ -50,7 +40,7 @@ long allocations_per_run(Eigen::Index n, Model& model) {
     const BoundsEstimate e = estimator.estimate(p, du, ddu, t, lim);
     sink += e.bounds.dx_max + e.bounds.ddx_min + e.bounds.dddx_max;
   }
-  const long count = allocations.load() - before;
+  const long count = tss::test::malloc_calls.load() - before;
   EXPECT_TRUE(std::isfinite(sink));
   return count;
 }
@@ -68,14 +58,14 @@ TEST(NoAllocation, SixJoints) {
 // The counter does count: constructing the work storage allocates, and so would a
 // temporary Eigen vector.
 TEST(NoAllocation, CounterSeesConstruction) {
-  long before = allocations.load();
+  long before = tss::test::malloc_calls.load();
   TorqueAlongPathBuilder builder(6);
-  EXPECT_GT(allocations.load() - before, 0);
+  EXPECT_GT(tss::test::malloc_calls.load() - before, 0);
   Eigen::VectorXd x = Eigen::VectorXd::Ones(6), y(6);
   Eigen::MatrixXd M = Eigen::MatrixXd::Identity(6, 6);
-  before = allocations.load();
+  before = tss::test::malloc_calls.load();
   y = M * x;  // aliasing-safe product: evaluates into a heap temporary
-  EXPECT_GT(allocations.load() - before, 0);
+  EXPECT_GT(tss::test::malloc_calls.load() - before, 0);
   EXPECT_EQ(y.sum(), 6);
 }
 
