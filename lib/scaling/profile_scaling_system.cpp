@@ -139,12 +139,11 @@ BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double dd
 
 double ProfileScalingSystem::profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds,
                                                    double share) const {
-  // The largest speed now from which the filter's jerk-limited brake stays under the profile:
-  // u'' swings from its value down to S- at U- over t1, then holds S-. At a time tau into the
-  // brake the speed has fallen by lost(tau) and the path advanced by at most du tau, so
-  //   R+ = min over tau of profile(u + du tau) + lost(tau),
-  // sampled at look_ahead_points times up to the stop.
-  // The brake uses `share` of the current S- and U-.
+  // The largest speed now from which a jerk-limited brake stays under the profile: u'' swings
+  // from its value down to S- at U- over t1, then holds S- (`share` of the given S-, U-). At a
+  // time tau into the brake the speed has fallen by lost(tau) and the path advanced by at most
+  // du tau, so the speed is min over tau of profile(u + du tau) + lost(tau), sampled at
+  // look_ahead_points times up to the stop.
   const double jerk = -bounds.dddx_min * share, decel = -bounds.ddx_min * share;
   const double t1 = (std::max(ddu, -decel) + decel) / jerk;
   const auto lost = [&](double tau) {
@@ -176,11 +175,10 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   // A ramp at the target speed, placed so that the filter's fastest change of speed onto it
   // ends exactly on it (the state is on its braking surface): tracking it is a pure change of
   // speed, made with the filter's own bang-zero-bang jerk and within the bounds it keeps. Its
-  // acceleration is the target's rate over the last period (noise-free: the target is a
-  // function of the commanded state), within the acceleration bounds.
+  // acceleration is the target's along the path (target_at), within half the acceleration
+  // bounds; it holds only near the target (a parabola is a local model of the target curve), so
+  // far from it the ramp is level, blended so that the reference has no jump.
   const double T = filter_.sample_time();
-  // The target's own acceleration holds only near it (a parabola is a local model of the
-  // target curve); far from it the ramp is level. Blended so that the reference has no jump.
   const double near = std::clamp(1 - std::abs(now.dx - target_speed_) / (0.1 * target_speed_ + 1e-9), 0.0, 1.0);
   const double ddr = near * std::clamp(target_ddu_now_, 0.5 * bounds.ddx_min, 0.5 * bounds.ddx_max);
   const filter::StopLimits limits{bounds.dddx_max, -bounds.dddx_min, bounds.ddx_max - ddr, ddr - bounds.ddx_min};
@@ -212,10 +210,9 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
     const BoundsEstimate later = intervals_at(u_later, du_later, 0.0);
     bounds.ddx_max = std::max(0.0, std::min(bounds.ddx_max, later.bounds.ddx_max));
   }
-  // The speed the path allows from here (the profile, with the jerk-limited brake): the target
-  // of the speed reference (next()).
-  // The targets assume a brake that starts at u'' = 0; from a positive u'' the speed still rises
-  // by ddu^2 / (2 j) over the distance du ddu / j while u'' is brought to zero at j.
+  // The target of the speed reference (next()): the speed the path allows from here. The node
+  // targets assume a brake that starts at u'' = 0; from a positive u'' the speed still rises by
+  // ddu^2 / (2 j) over the distance du ddu / j while u'' is brought to zero at j.
   const double release_jerk = -kBrakeShare * bounds.dddx_min;
   const double rise = ddu > 0 ? ddu * ddu / (2 * release_jerk) : 0.0;
   const double release_distance = ddu > 0 ? du * ddu / release_jerk : 0.0;

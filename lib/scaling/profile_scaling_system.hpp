@@ -80,8 +80,8 @@ class ProfileScalingSystem final : public path::ParameterSource {
   BoundsEstimate intervals_at(double u, double du, double ddu);
   // Step 1 at the filter's current state (and the target speed there).
   filter::Bounds bounds_now(const filter::State& now);
-  // The largest speed from which a jerk-limited brake with `share` of the current S-, U-
-  // stays under the profile.
+  // The largest speed from which a jerk-limited brake with `share` of the given S-, U- stays
+  // under the profile.
   double profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds, double share) const;
   // target_x_ and target_ddu_ interpolated at u: (speed, acceleration).
   std::pair<double, double> target_at(double u) const;
