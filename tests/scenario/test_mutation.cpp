@@ -59,6 +59,14 @@ std::string mutate(std::string text, std::mt19937_64& rng) {
   return text;
 }
 
+// Edits per scenario file: fewer under the sanitizers, where each load (a MuJoCo model for the
+// manipulator scenarios) costs ten times as much.
+#ifdef TSS_SANITIZED
+constexpr int kEditsPerScenario = 60;
+#else
+constexpr int kEditsPerScenario = 300;
+#endif
+
 TEST(ScenarioMutation, RandomEditsEndInValidOrInputError) {
   test::TempDir dir;
   std::mt19937_64 rng(424242);
@@ -75,7 +83,7 @@ TEST(ScenarioMutation, RandomEditsEndInValidOrInputError) {
       }
     }
     const std::string text = read_text(original);
-    for (int i = 0; i < 300; ++i) {
+    for (int i = 0; i < kEditsPerScenario; ++i) {
       std::string edited = text;
       const int edits = 1 + static_cast<int>(rng() % 3);
       for (int e = 0; e < edits; ++e) edited = mutate(edited, rng);
