@@ -18,8 +18,8 @@ bool inside(const filter::State& s, const filter::Bounds& b) {
 }  // namespace
 
 ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> path, DynamicsModel& dynamics,
-                                                 LimitSchedule limits, FeedbackReserve reserve, double sample_time,
-                                                 const ScalingSettings& settings)
+                                           LimitSchedule limits, FeedbackReserve reserve, double sample_time,
+                                           const ScalingSettings& settings)
     : path_(std::move(path)),
       limits_(std::move(limits)),
       reserve_(std::move(reserve)),
@@ -138,7 +138,7 @@ BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double dd
 }
 
 double ProfileScalingSystem::profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds,
-                                                   double share) const {
+                                                double share) const {
   // The largest speed now from which a jerk-limited brake stays under the profile: u'' swings
   // from its value down to S- at U- over t1, then holds S- (`share` of the given S-, U-). At a
   // time tau into the brake the speed has fallen by lost(tau) and the path advanced by at most
@@ -259,7 +259,6 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
       const double scale = std::max(std::abs(in_force.torque_min[i]), std::abs(in_force.torque_max[i]));
       if (std::abs(disturbance_[i] - planned_disturbance_[i]) > std::max(kReplanShare * scale, reserve_.torque[i])) {
         plan();
-        ++replans_;
         last_plan_time_ = input.t;
         break;
       }

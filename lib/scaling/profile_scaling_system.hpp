@@ -61,13 +61,9 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // dynamics: the controller's own model; sample_time T [s]. Tabulates the model along the
   // path and computes the speed profile for the limits at t = 0.
   ProfileScalingSystem(std::shared_ptr<const path::Path> path, DynamicsModel& dynamics, LimitSchedule limits,
-                          FeedbackReserve reserve, double sample_time, const ScalingSettings& settings);
+                       FeedbackReserve reserve, double sample_time, const ScalingSettings& settings);
 
   path::SourceOutput next(const path::SourceInput& input) override;
-
-  const SpeedProfile& profile() const { return profile_; }
-  // How often the profile was made again because the measured disturbance moved.
-  long replans() const { return replans_; }
 
  private:
   // The limits less the reserve, and the profile for them.
@@ -117,7 +113,6 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // error, the slow part of the feedback), low-passed so that the noise is not followed [N m].
   Eigen::VectorXd disturbance_;
   Eigen::VectorXd planned_disturbance_;  // disturbance_ when the profile was made
-  long replans_ = 0;
   static constexpr double kReplanShare = 0.02;
   static constexpr double kReplanInterval = 0.05;  // [s]
   double last_plan_time_ = 0;  // [s]
