@@ -1,12 +1,13 @@
 // Cost of the Trajectory Scaling System per control period (docs/manipulator.md#trajectory-scaling-reactive-method): bounds estimator,
 // torque along the path through the controller's MuJoCo model, look-ahead, and the ch.1 filter,
 // for the 2-joint planar arm and the 6-joint PUMA 560, on their cyclic scenarios. The estimated
-// state handed in each period is the desired motion at u_d (a perfectly tracking arm).
+// state handed in each period is the desired motion at u_d.
 
 #include <memory>
 
 #include <benchmark/benchmark.h>
 
+#include "control/controller_dynamics.hpp"
 #include "path/chain_rule.hpp"
 #include "scenario/manipulator_scenario.hpp"
 #include "scenario/yaml_map.hpp"
@@ -31,19 +32,33 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
     s.path->evaluate(desired[j].u, point);
     tss::path::apply_chain_rule(point, desired[j], motion[j]);
   }
-  const Eigen::VectorXd torque = Eigen::VectorXd::Zero(s.dof());
-  auto tss = tss::simulation::make_trajectory_scaling(s);
+  // The torque of the last period: the controller model's torque of the motion the TSS
+  // commanded then (the feedback of a perfectly tracking arm is zero), computed outside the
+  // timing.
+  tss::control::ControllerDynamics model(*s.model, s.controller);
+  Eigen::VectorXd torque(s.dof());
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(s.dof());
+  tss::path::JointReference commanded(s.dof());
+  const auto start = [&] {
+    model.inverse_dynamics(s.initial, rest, rest, torque);
+    return tss::simulation::make_trajectory_scaling(s);
+  };
+  auto tss = start();
   long k = 0;
   for (auto _ : state) {
     const auto j = static_cast<std::size_t>(k);
-    benchmark::DoNotOptimize(
-        tss->next({static_cast<double>(k) * T, desired[j], motion[j].q, motion[j].dq, motion[j].ddq, torque}));
+    const tss::path::SourceOutput out =
+        tss->next({static_cast<double>(k) * T, desired[j], motion[j].q, motion[j].dq, motion[j].ddq, torque});
+    benchmark::DoNotOptimize(out);
+    state.PauseTiming();
+    s.path->evaluate(out.state.u, point);
+    tss::path::apply_chain_rule(point, out.state, commanded);
+    model.inverse_dynamics(commanded.q, commanded.dq, commanded.ddq, torque);
     if (++k == samples) {
       k = 0;
-      state.PauseTiming();  // construction (tables, profile, feedback share) is start-up work
-      tss = tss::simulation::make_trajectory_scaling(s);
-      state.ResumeTiming();
+      tss = start();  // construction (tables, profile, feedback share) is start-up work
     }
+    state.ResumeTiming();
   }
   state.SetLabel(std::to_string(s.dof()) + " joints");
 }
