@@ -20,7 +20,8 @@ enum class ScalingMethod { reactive, profile };
 struct ScalingSettings {
   ScalingMethod method = ScalingMethod::reactive;
   BoundsOptions bounds;
-  int look_ahead_points = 8;      // speed-profile samples within the distance the filter needs to start braking
+  int look_ahead_points = 8;      // points checked ahead within the braking distance (path samples for
+                                  // the reactive method, pieces of the brake for the profile method)
   int profile_intervals = 1000;   // grid of the path tables and the speed profile (speed_profile.hpp)
   double profile_margin = 0.05;   // fraction of acceleration and torque limits the profile holds back
 };
