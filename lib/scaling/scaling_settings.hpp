@@ -13,8 +13,8 @@ struct BoundsOptions {
 };
 
 // reactive: bounds at the estimated state, look-ahead on the path (trajectory_scaling_system.hpp);
-// profile: bounds at the commanded state from tables made once per path, R+ from a backward
-// reachability profile (profile_scaling_system.hpp).
+// profile: bounds at the commanded state from tables made once per path, the path's speed limits
+// (a backward reachability profile) through a speed reference (profile_scaling_system.hpp).
 enum class ScalingMethod { reactive, profile };
 
 struct ScalingSettings {
