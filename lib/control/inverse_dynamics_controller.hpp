@@ -45,6 +45,8 @@ class InverseDynamicsController {
   void torque_along_path(const path::PathPoint& point, double du, const Eigen::VectorXd& q_est,
                          const Eigen::VectorXd& dq_est, Eigen::VectorXd& a, Eigen::VectorXd& b);
 
+  // The joint acceleration the last compute() asked for, q''_d + K_D (..) + K_P (..) [rad/s^2].
+  const Eigen::VectorXd& acceleration_command() const { return command_; }
   const Eigen::VectorXd& torque_min() const { return torque_min_; }  // actuator limits [N m]
   const Eigen::VectorXd& torque_max() const { return torque_max_; }
   const Eigen::VectorXd& kp() const { return kp_; }

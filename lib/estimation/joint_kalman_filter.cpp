@@ -26,10 +26,11 @@ void JointKalmanFilter::reset(double measured_position) {
   P_[0][0] = r_;
 }
 
-void JointKalmanFilter::update(double z) {
+void JointKalmanFilter::update(double z, double acceleration_step) {
   const double T = T_;
   const double h = T * T / 2;
-  // Prediction x = F x.
+  // Prediction x = F (x + e3 delta_a): a known input leaves P as it is.
+  x_[2] += acceleration_step;
   x_[0] += T * x_[1] + h * x_[2];
   x_[1] += T * x_[2];
   // P = F P F^T + Q, with F upper triangular: first A = F P, then A F^T.

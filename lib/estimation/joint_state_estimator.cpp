@@ -4,7 +4,8 @@
 
 namespace tss::estimation {
 
-JointStateEstimator::JointStateEstimator(const KalmanSettings& settings) {
+JointStateEstimator::JointStateEstimator(const KalmanSettings& settings)
+    : use_command_(settings.commanded_acceleration) {
   if (settings.jerk_psd.size() != settings.measurement_variance.size()) {
     throw std::invalid_argument("estimator: jerk_psd and measurement_variance sizes differ");
   }
@@ -17,15 +18,21 @@ JointStateEstimator::JointStateEstimator(const KalmanSettings& settings) {
   q_ = Eigen::VectorXd::Zero(n);
   dq_ = Eigen::VectorXd::Zero(n);
   ddq_ = Eigen::VectorXd::Zero(n);
+  last_command_ = Eigen::VectorXd::Zero(n);
 }
 
 void JointStateEstimator::reset(const Eigen::VectorXd& measured) {
   for (Eigen::Index i = 0; i < dof(); ++i) filters_[static_cast<std::size_t>(i)].reset(measured[i]);
+  last_command_.setZero();  // at rest
   gather();
 }
 
-void JointStateEstimator::update(const Eigen::VectorXd& measured) {
-  for (Eigen::Index i = 0; i < dof(); ++i) filters_[static_cast<std::size_t>(i)].update(measured[i]);
+void JointStateEstimator::update(const Eigen::VectorXd& measured, const Eigen::VectorXd& commanded_acceleration) {
+  for (Eigen::Index i = 0; i < dof(); ++i) {
+    const double step = use_command_ ? commanded_acceleration[i] - last_command_[i] : 0.0;
+    filters_[static_cast<std::size_t>(i)].update(measured[i], step);
+  }
+  last_command_ = commanded_acceleration;
   gather();
 }
 

@@ -18,8 +18,9 @@ class JointStateEstimator {
   Eigen::Index dof() const { return q_.size(); }
   // First sample: the arm is at rest at the measured positions.
   void reset(const Eigen::VectorXd& measured);
-  // Every later sample. Allocates nothing.
-  void update(const Eigen::VectorXd& measured);
+  // Every later sample, with the acceleration the controller commanded over the last period
+  // (used when the settings ask for it). Allocates nothing.
+  void update(const Eigen::VectorXd& measured, const Eigen::VectorXd& commanded_acceleration);
 
   const Eigen::VectorXd& position() const { return q_; }      // q^ [rad]
   const Eigen::VectorXd& velocity() const { return dq_; }     // q^' [rad/s]
@@ -29,6 +30,8 @@ class JointStateEstimator {
   void gather();
 
   std::vector<JointKalmanFilter> filters_;
+  bool use_command_;
+  Eigen::VectorXd last_command_;  // the commanded acceleration the previous update saw
   Eigen::VectorXd q_, dq_, ddq_;
 };
 

@@ -13,6 +13,9 @@ struct KalmanSettings {
   // A reading whose innovation exceeds this many of its standard deviations is treated as an
   // outlier and not used (0: every reading is used). A missing reading (NaN) is never used.
   double outlier_gate = 0;
+  // Whether the prediction uses the controller's commanded acceleration as a known input
+  // (joint_kalman_filter.hpp); without it the model is driven by white jerk alone.
+  bool commanded_acceleration = true;
 };
 
 }  // namespace tss::estimation

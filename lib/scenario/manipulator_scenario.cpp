@@ -309,6 +309,7 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
   }
   s.estimator.outlier_gate = estimator.number_or("outlier_gate", 0);
   if (s.estimator.outlier_gate < 0) estimator.fail("outlier_gate", "expected a number of standard deviations >= 0");
+  s.estimator.commanded_acceleration = estimator.boolean_or("commanded_acceleration", true);
   estimator.finish();
 
   const YamlMap controller = root.map("controller");

@@ -59,7 +59,7 @@ const LoopSample& ClosedLoop::step() {
     // knows; a first reading could be missing or an outlier.
     estimator_.reset(initial_);
   } else {
-    estimator_.update(s.q_meas);
+    estimator_.update(s.q_meas, controller_.acceleration_command());
   }
   s.q_est = estimator_.position();
   s.dq_est = estimator_.velocity();

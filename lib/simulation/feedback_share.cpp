@@ -28,7 +28,7 @@ FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& s, int
   const double T = s.header.sample_time;
   for (int k = 0; k < samples; ++k) {
     sensor.measure(s.initial, measured);
-    estimator.update(measured);
+    estimator.update(measured, controller.acceleration_command());
     controller.compute(rest, estimator.position(), estimator.velocity(), tau);
     share.torque = share.torque.cwiseMax((tau - holding).cwiseAbs());
     share.torque_rate = share.torque_rate.cwiseMax(((tau - previous) / T).cwiseAbs());

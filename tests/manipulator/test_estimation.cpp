@@ -2,7 +2,10 @@
 // finite differences of the measured positions on a noisy smooth motion.
 
 #include <cmath>
+#include <algorithm>
+#include <cstdio>
 #include <numbers>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -46,7 +49,7 @@ TEST(Kalman, EstimatesFarBetterThanFiniteDifferences) {
     if (k == 0) {
       estimator.reset(z);
     } else {
-      estimator.update(z);
+      estimator.update(z, Eigen::VectorXd::Zero(z.size()));
     }
     const double v = A * w * std::cos(w * t), a = -A * w * w * std::sin(w * t);
     const double difference = (z[0] - previous_z) / T;
@@ -70,6 +73,42 @@ TEST(Kalman, EstimatesFarBetterThanFiniteDifferences) {
   EXPECT_LT(ratio_a, 0.005);
 }
 
+// The commanded acceleration as a known input: a joint that follows, held over each period, a
+// seeded random sequence of commanded accelerations (steps every 20 ms, up to 20 rad/s^2), seen
+// by a noisy sensor. With the input the velocity estimate does not lag behind the steps; without
+// it (white jerk alone, tuned for the noise) it does. And with neither noise nor model error the
+// estimates with the input are the motion itself.
+TEST(Kalman, CommandedAccelerationRemovesTheLag) {
+  const double T = 1e-3, sigma = 5e-5;
+  const auto run = [&](bool with_input, double noise) {
+    estimation::KalmanSettings settings{T, {50.0}, {noise * noise + 1e-14}};
+    settings.commanded_acceleration = with_input;
+    estimation::JointStateEstimator estimator(settings);
+    simulation::PositionSensor sensor({{noise}, {0}, 7});
+    std::mt19937_64 random(11);
+    std::uniform_real_distribution<double> draw(-20, 20);
+    Eigen::VectorXd q(1), z(1), command = Eigen::VectorXd::Zero(1);
+    double v = 0, worst = 0;
+    q[0] = 0.3;
+    estimator.reset(q);
+    for (int k = 1; k <= 4000; ++k) {
+      // Over the period before sample k the arm follows the command of sample k - 1.
+      q[0] += v * T + command[0] * T * T / 2;
+      v += command[0] * T;
+      sensor.measure(q, z);
+      estimator.update(z, command);
+      worst = std::max(worst, std::abs(estimator.velocity()[0] - v));
+      if (k % 20 == 0) command[0] = draw(random);
+    }
+    return worst;
+  };
+  const double with = run(true, sigma), without = run(false, sigma), exact = run(true, 0);
+  std::printf("largest velocity error: %.3g rad/s with the commanded acceleration, %.3g without; "
+              "%.3g without noise\n", with, without, exact);
+  EXPECT_LT(with, 0.2 * without);
+  EXPECT_LT(exact, 1e-9);
+}
+
 TEST(Kalman, EstimatorKeepsOneFilterPerJoint) {
   estimation::KalmanSettings settings{1e-3, {10.0, 1e4}, {0, 0}};
   estimation::JointStateEstimator estimator(settings);
@@ -78,7 +117,7 @@ TEST(Kalman, EstimatorKeepsOneFilterPerJoint) {
   estimator.reset(z);
   for (int k = 1; k <= 10; ++k) {
     z << 1.0 + 0.001 * k, -2.0;
-    estimator.update(z);
+    estimator.update(z, Eigen::VectorXd::Zero(z.size()));
   }
   EXPECT_GT(estimator.velocity()[0], 0);
   EXPECT_EQ(estimator.velocity()[1], 0);

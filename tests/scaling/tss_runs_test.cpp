@@ -24,7 +24,7 @@ namespace {
 // state only, so the state-dependent ones (torque above all, through the controller's
 // feedback and the arm's configuration-dependent inertia) can be overshot a little.
 constexpr double kKinematicTolerance = 0.005;
-constexpr double kTorqueTolerance = 0.07;
+constexpr double kTorqueTolerance = 0.03;  // measured: 0.027 on puma560-torque
 constexpr double kTorqueRateTolerance = 0.005;
 // After limits drop below the current motion, the excess is unavoidable until the filter has
 // slowed u down; samples within this window after a change are not judged.
@@ -141,7 +141,7 @@ INSTANTIATE_TEST_SUITE_P(BothArms, ScalingPair,
 
 // The profile method (scaling_options.method: profile) on the same pairs. Asserted: kinematic
 // limits on every sample within 2e-6 of the limit (4e-16 measured), u never goes back (beyond rounding), is never more than 1e-4 ahead of
-// u_d (5.1e-5 measured on puma560-torque), and does not creep: once within 1e-3 of u_f with 0.5 s
+// u_d (3.6e-5 measured on puma560-torque), and does not creep: once within 1e-3 of u_f with 0.5 s
 // of the run left, it ends exactly on u_f. Torque, the state outside the bounds handed to the
 // filter (2.11) and the jerk's sign changes are printed as measured
 // (docs/tss.md#what-holds-and-what-does-not).
