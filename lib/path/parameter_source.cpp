@@ -6,7 +6,7 @@ namespace tss::path {
 
 SourceOutput FollowTimeLaw::next(const SourceInput& input) {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  return {input.desired, filter::Bounds{-inf, inf, -inf, inf, -inf, inf}};
+  return {input.desired, ParameterBounds{-inf, inf, -inf, inf, -inf, inf}};
 }
 
 }  // namespace tss::path

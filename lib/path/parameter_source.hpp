@@ -8,10 +8,16 @@
 
 #include <Eigen/Core>
 
-#include "filter/types.hpp"
 #include "path/chain_rule.hpp"
 
 namespace tss::path {
+
+// The bounds on u', u'', u''' a source applied at t: R-, R+ [u/s], S-, S+ [u/s^2], U-, U+ [u/s^3].
+struct ParameterBounds {
+  double du_min = 0, du_max = 0;
+  double ddu_min = 0, ddu_max = 0;
+  double dddu_min = 0, dddu_max = 0;
+};
 
 // What the loop knows at sample time t, before the controller runs.
 struct SourceInput {
@@ -25,7 +31,7 @@ struct SourceInput {
 
 struct SourceOutput {
   ParameterState state;   // applied from t on
-  filter::Bounds bounds;  // R-, R+, S-, S+, U- and U+ on u', u'', u''' used at t
+  ParameterBounds bounds;  // R-, R+, S-, S+, U- and U+ on u', u'', u''' used at t
   unsigned status = 0;    // source-specific flags (the TSS: scaling::BoundsStatus), 0 = nothing to report
 };
 

@@ -55,6 +55,7 @@
 
 #include "filter/types.hpp"
 #include "scaling/joint_limits.hpp"
+#include "path/parameter_source.hpp"
 #include "path/path.hpp"
 #include "scaling/scaling_settings.hpp"
 #include "scaling/torque_model.hpp"
@@ -107,5 +108,11 @@ class BoundsEstimator {
   Eigen::Index dof_;
   BoundsOptions options_;
 };
+
+// The bounds as the closed loop reports them (path::SourceOutput): the same numbers, named for
+// the path parameter u.
+inline path::ParameterBounds parameter_bounds(const filter::Bounds& b) {
+  return {b.dx_min, b.dx_max, b.ddx_min, b.ddx_max, b.dddx_min, b.dddx_max};
+}
 
 }  // namespace tss::scaling

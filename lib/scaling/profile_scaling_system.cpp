@@ -300,7 +300,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   const filter::Sample sample = filter_.step(*reference, bounds);
   unsigned flags = static_cast<unsigned>(status);
   if (recovering_) flags |= static_cast<unsigned>(BoundsStatus::recovering);
-  return {{sample.state.x, sample.state.dx, sample.state.ddx, sample.jerk}, bounds, flags};
+  return {{sample.state.x, sample.state.dx, sample.state.ddx, sample.jerk}, parameter_bounds(bounds), flags};
 }
 
 }  // namespace tss::scaling

@@ -130,7 +130,7 @@ path::SourceOutput TrajectoryScalingSystem::next(const path::SourceInput& input)
       bounds_now(input, std::clamp(now.x, 0.0, path_->length()), std::max(now.dx, 0.0), now.ddx);
   const filter::Reference reference{input.desired.u, input.desired.du, input.desired.ddu};
   const filter::Sample sample = filter_.step(reference, bounds);
-  return {{sample.state.x, sample.state.dx, sample.state.ddx, sample.jerk}, bounds,
+  return {{sample.state.x, sample.state.dx, sample.state.ddx, sample.jerk}, parameter_bounds(bounds),
           static_cast<unsigned>(last_status_)};
 }
 

@@ -77,11 +77,11 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
     io::throw_if_interrupted();
     const LoopSample& s = loop.step();
     const path::ParameterState& p = s.parameter.state;
-    const filter::Bounds& b = s.parameter.bounds;
+    const path::ParameterBounds& b = s.parameter.bounds;
     const scenario::JointLimits& limits = scenario.limits_at(s.t);
     std::size_t c = 0;
-    for (const double v : {s.t, s.desired.u, p.u, p.du, p.ddu, p.dddu, b.dx_min, b.dx_max, b.ddx_min,
-                           b.ddx_max, b.dddx_min, b.dddx_max}) {
+    for (const double v : {s.t, s.desired.u, p.u, p.du, p.ddu, p.dddu, b.du_min, b.du_max, b.ddu_min,
+                           b.ddu_max, b.dddu_min, b.dddu_max}) {
       row[c++] = v;
     }
     for (long i = 0; i < n; ++i) {
