@@ -1,4 +1,7 @@
-add_library(tss_control inverse_dynamics_controller.cpp controller_dynamics.cpp)
-target_include_directories(tss_control PUBLIC ${PROJECT_SOURCE_DIR}/lib)
-# scaling/dynamics_model.hpp is the interface ControllerDynamics implements.
-target_link_libraries(tss_control PUBLIC tss_path tss_scaling mujoco::mujoco Eigen3::Eigen)
+# control/controller_settings.hpp is the plain data a scenario reads (controller).
+add_library(tss_control_settings INTERFACE)
+tss_target_headers(tss_control_settings controller_settings.hpp)
+
+add_library(tss_control inverse_dynamics_controller.cpp)
+tss_target_headers(tss_control)
+target_link_libraries(tss_control PUBLIC tss_control_settings tss_mujoco_model tss_path Eigen3::Eigen)

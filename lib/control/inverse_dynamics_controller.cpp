@@ -3,36 +3,14 @@
 #include <stdexcept>
 #include <string>
 
-namespace tss::control {
+#include "mujoco_model/model_layout.hpp"
 
-void check_model_layout(const mjModel& m) {
-  if (m.nv < 1 || m.njnt != m.nv || m.nq != m.nv || m.nu != m.nv) {
-    throw std::invalid_argument("controller: the model needs one actuated hinge or slide joint per "
-                                "degree of freedom (njnt = nq = nv = nu)");
-  }
-  for (int i = 0; i < m.nu; ++i) {
-    const std::string which = "actuator " + std::to_string(i + 1);
-    if (m.jnt_type[i] != mjJNT_HINGE && m.jnt_type[i] != mjJNT_SLIDE) {
-      throw std::invalid_argument("controller: joint " + std::to_string(i + 1) +
-                                  " is neither a hinge nor a slide");
-    }
-    if (m.actuator_trntype[i] != mjTRN_JOINT || m.actuator_trnid[2 * i] != i) {
-      throw std::invalid_argument("controller: " + which + " must drive joint " + std::to_string(i + 1));
-    }
-    if (m.actuator_gear[6 * i] != 1 || m.actuator_gainprm[mjNGAIN * i] != 1 ||
-        m.actuator_biastype[i] != mjBIAS_NONE) {
-      throw std::invalid_argument("controller: " + which + " must be a motor with gear 1");
-    }
-    if (!m.actuator_ctrllimited[i]) {
-      throw std::invalid_argument("controller: " + which + " needs ctrlrange (the torque limit)");
-    }
-  }
-}
+namespace tss::control {
 
 InverseDynamicsController::InverseDynamicsController(const mjModel& plant_model,
                                                      const ControllerSettings& settings)
-    : model_(copy_model(plant_model)) {
-  check_model_layout(*model_);
+    : model_(mujoco_model::copy_model(plant_model)) {
+  mujoco_model::check_model_layout(*model_);
   const int n = model_->nv;
   if (settings.kp.size() != static_cast<std::size_t>(n) || settings.kd.size() != static_cast<std::size_t>(n)) {
     throw std::invalid_argument("controller: kp and kd need one gain per joint");
@@ -45,7 +23,7 @@ InverseDynamicsController::InverseDynamicsController(const mjModel& plant_model,
     model_->body_mass[b] *= settings.mass_scale;
     for (int k = 0; k < 3; ++k) model_->body_inertia[3 * b + k] *= settings.mass_scale;
   }
-  data_ = make_data(*model_);
+  data_ = mujoco_model::make_data(*model_);
   mj_setConst(model_.get(), data_.get());
 
   kp_ = Eigen::Map<const Eigen::VectorXd>(settings.kp.data(), n);

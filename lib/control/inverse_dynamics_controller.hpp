@@ -11,20 +11,15 @@
 #include <Eigen/Core>
 
 #include "control/controller_settings.hpp"
-#include "control/mujoco_ptr.hpp"
+#include "mujoco_model/mujoco_ptr.hpp"
 #include "path/chain_rule.hpp"
 #include "path/path.hpp"
 
 namespace tss::control {
 
-// Checks the layout the controller relies on: njnt = nq = nv = nu, joint i a hinge or slide
-// driven by actuator i, a torque motor with gear 1 and a ctrlrange. Throws std::invalid_argument
-// with a message naming the offending joint or actuator.
-void check_model_layout(const mjModel& model);
-
 class InverseDynamicsController {
  public:
-  // The model must pass check_model_layout; kp and kd need one entry per joint.
+  // The model must pass mujoco_model::check_model_layout; kp and kd need one entry per joint.
   // Throws std::invalid_argument otherwise.
   InverseDynamicsController(const mjModel& plant_model, const ControllerSettings& settings);
 
@@ -56,8 +51,8 @@ class InverseDynamicsController {
   void evaluate_state(const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
   void multiply_inertia(const Eigen::VectorXd& v, Eigen::VectorXd& result) const;
 
-  ModelPtr model_;
-  DataPtr data_;
+  mujoco_model::ModelPtr model_;
+  mujoco_model::DataPtr data_;
   Eigen::VectorXd kp_, kd_;
   Eigen::VectorXd torque_min_, torque_max_;
   Eigen::VectorXd bias_, command_, work_;

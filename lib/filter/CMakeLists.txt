@@ -1,5 +1,11 @@
+# filter/types.hpp is plain data (bounds, reference, state, the exact discretisation), used
+# without the filters themselves.
+add_library(tss_filter_types INTERFACE)
+tss_target_headers(tss_filter_types types.hpp)
+
 add_library(tss_filter jerk_filter.cpp stopping.cpp velocity_guard.cpp zm2002_filter.cpp factory.cpp)
-target_include_directories(tss_filter PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+tss_target_headers(tss_filter)
+target_link_libraries(tss_filter PUBLIC tss_filter_types)
 # The fast path of JerkFilter repeats some expressions of the full decision and relies on
 # both rounding alike: no contraction into fused multiply-adds (none is emitted for the
 # default x86-64 target anyway, so the results are those of the plain build).

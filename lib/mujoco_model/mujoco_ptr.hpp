@@ -9,7 +9,7 @@
 
 #include <mujoco/mujoco.h>
 
-namespace tss::control {
+namespace tss::mujoco_model {
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -41,4 +41,4 @@ inline DataPtr make_data(const mjModel& model) {
   return data;
 }
 
-}  // namespace tss::control
+}  // namespace tss::mujoco_model

@@ -7,18 +7,12 @@
 #include <memory>
 #include <stdexcept>
 
+#include "mujoco_model/mujoco_ptr.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/progress_bar.hpp"
 
 namespace tss::render {
 namespace {
-
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
 
 // Cuts every series of shown at time t, taking the data from whole (same layout).
 void cut_at(Figure& shown, const Figure& whole, double t) {
@@ -104,14 +98,14 @@ void write_run_video(const std::filesystem::path& path, const mjModel& model,
   check_video_input("write_run_video", figure, duration);
 
   // The scene's multisampling is a property of the model; a copy carries the override.
-  std::unique_ptr<mjModel, ModelDeleter> copy;
+  mujoco_model::ModelPtr copy;
   const mjModel* shown_model = &model;
   if (settings.scene_samples && *settings.scene_samples != model.vis.quality.offsamples) {
-    copy.reset(mj_copyModel(nullptr, &model));
+    copy = mujoco_model::copy_model(model);
     copy->vis.quality.offsamples = *settings.scene_samples;
     shown_model = copy.get();
   }
-  std::unique_ptr<mjData, DataDeleter> data(mj_makeData(shown_model));
+  const mujoco_model::DataPtr data = mujoco_model::make_data(*shown_model);
 
   OffscreenContext context;
   SceneRenderer scene(context, *shown_model, settings.scene_width, settings.scene_height,

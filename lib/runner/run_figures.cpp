@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "io/interrupt.hpp"
+#include "mujoco_model/mujoco_ptr.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/png.hpp"
 #include "render/run_video.hpp"
@@ -89,7 +90,7 @@ render::Figure manipulator_video_figure(ManipulatorColumns& columns, std::span<c
 // geom (planes excepted) at every tenth of the samples, far enough for the box's enclosing
 // sphere to fit the vertical field of view, from the model's default azimuth and elevation.
 render::CameraView motion_camera(const mjModel& model, const std::vector<std::span<const double>>& q) {
-  std::unique_ptr<mjData, void (*)(mjData*)> data(mj_makeData(&model), mj_deleteData);
+  const mujoco_model::DataPtr data = mujoco_model::make_data(model);
   double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
   double hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   const std::size_t samples = q.empty() ? 0 : q.front().size();

@@ -1,7 +1,8 @@
-add_library(tss_scenario yaml_map.cpp common.cpp filter_scenario.cpp)
-target_include_directories(tss_scenario PUBLIC ${PROJECT_SOURCE_DIR}/lib)
-# filter/types.hpp is header-only plain data, so no link to tss_filter is needed.
-target_link_libraries(tss_scenario PUBLIC tss_io yaml-cpp)
-# kind: manipulator: builds the path, loads the MuJoCo model and checks it as the controller will.
-target_sources(tss_scenario PRIVATE manipulator_scenario.cpp)
-target_link_libraries(tss_scenario PUBLIC tss_path tss_control)
+add_library(tss_scenario yaml_map.cpp common.cpp filter_scenario.cpp manipulator_scenario.cpp)
+tss_target_headers(tss_scenario)
+# The settings of the other modules are plain data (INTERFACE targets); reading a manipulator
+# scenario builds its path, and loads the MuJoCo model and checks its layout as the controller will.
+target_link_libraries(tss_scenario
+  PUBLIC tss_io yaml-cpp tss_filter_types tss_path tss_scaling_settings tss_estimation_settings tss_sensor_settings
+         tss_control_settings mujoco::mujoco Eigen3::Eigen
+  PRIVATE tss_mujoco_model)

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "control/inverse_dynamics_controller.hpp"
-#include "control/mujoco_ptr.hpp"
+#include "mujoco_model/model_layout.hpp"
+#include "mujoco_model/mujoco_ptr.hpp"
 #include "path/cyclic_path.hpp"
 #include "path/line_path.hpp"
 #include "path/spline_path.hpp"
@@ -114,18 +114,18 @@ void require_non_negative(const YamlMap& map, const std::string& key, const std:
 }
 
 std::shared_ptr<const mjModel> read_model(const YamlMap& root, const std::filesystem::path& model_file) {
-  control::ModelPtr model;
+  mujoco_model::ModelPtr model;
   try {
-    model = control::load_model(model_file);
+    model = mujoco_model::load_model(model_file);
   } catch (const std::runtime_error& error) {
     root.fail("model", "cannot load MuJoCo model '" + model_file.string() + "': " + error.what());
   }
   try {
-    control::check_model_layout(*model);
+    mujoco_model::check_model_layout(*model);
   } catch (const std::invalid_argument& error) {
     root.fail("model", "unsupported model '" + model_file.string() + "': " + error.what());
   }
-  return std::shared_ptr<const mjModel>(model.release(), control::ModelDeleter{});
+  return std::shared_ptr<const mjModel>(model.release(), mujoco_model::ModelDeleter{});
 }
 
 std::shared_ptr<const path::Path> read_path(const YamlMap& spec, std::string& type, long joints) {

@@ -20,7 +20,7 @@
 #include "path/time_law.hpp"
 #include "scaling/scaling_settings.hpp"
 #include "scenario/common.hpp"
-#include "simulation/sensor_settings.hpp"
+#include "sensor/sensor_settings.hpp"
 
 namespace tss::scenario {
 
@@ -36,7 +36,7 @@ struct ManipulatorScenario {
   std::filesystem::path model_file;     // resolved against the scenario's folder
   std::shared_ptr<const mjModel> model;  // as loaded and checked (timestep not yet set)
   int physics_substeps = 1;              // physics steps per control period
-  simulation::SensorSettings sensor;
+  sensor::SensorSettings sensor;
   estimation::KalmanSettings estimator;  // sample_time = header.sample_time
   control::ControllerSettings controller;
   std::string path_type;                 // line | spline | cyclic

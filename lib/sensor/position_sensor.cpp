@@ -1,4 +1,4 @@
-#include "simulation/position_sensor.hpp"
+#include "sensor/position_sensor.hpp"
 
 #include <cmath>
 #include <limits>
@@ -8,7 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace tss::simulation {
+namespace tss::sensor {
 
 double GaussianSource::uniform_open() {
   // 53 random bits, shifted by half a step so that 0 and 1 never occur.
@@ -65,4 +65,4 @@ void PositionSensor::measure(const Eigen::VectorXd& q, Eigen::VectorXd& measured
   }
 }
 
-}  // namespace tss::simulation
+}  // namespace tss::sensor

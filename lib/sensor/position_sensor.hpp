@@ -9,9 +9,9 @@
 
 #include <Eigen/Core>
 
-#include "simulation/sensor_settings.hpp"
+#include "sensor/sensor_settings.hpp"
 
-namespace tss::simulation {
+namespace tss::sensor {
 
 // Standard normal samples from std::mt19937_64 (Box-Muller, pairs cached).
 class GaussianSource {
@@ -43,4 +43,4 @@ class PositionSensor {
   std::mt19937_64 faults_;
 };
 
-}  // namespace tss::simulation
+}  // namespace tss::sensor

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace tss::simulation {
+namespace tss::sensor {
 
 struct SensorSettings {
   std::vector<double> noise_std;     // per joint: standard deviation of the Gaussian noise [rad], >= 0
@@ -16,4 +16,4 @@ struct SensorSettings {
   double dropout_probability = 0;  // per joint and sample: no reading (NaN)
 };
 
-}  // namespace tss::simulation
+}  // namespace tss::sensor

@@ -20,8 +20,8 @@
 #include "path/chain_rule.hpp"
 #include "path/parameter_source.hpp"
 #include "scenario/manipulator_scenario.hpp"
+#include "sensor/position_sensor.hpp"
 #include "simulation/plant.hpp"
-#include "simulation/position_sensor.hpp"
 
 namespace tss::simulation {
 
@@ -63,7 +63,7 @@ class ClosedLoop {
   std::shared_ptr<const path::TimeLaw> time_law_;
   std::unique_ptr<path::ParameterSource> source_;
   Plant plant_;
-  PositionSensor sensor_;
+  sensor::PositionSensor sensor_;
   estimation::JointStateEstimator estimator_;
   control::InverseDynamicsController controller_;
   path::PathPoint point_;

@@ -1,8 +1,8 @@
-#include "control/controller_dynamics.hpp"
+#include "simulation/controller_dynamics.hpp"
 
-namespace tss::control {
+namespace tss::simulation {
 
-ControllerDynamics::ControllerDynamics(const mjModel& plant_model, const ControllerSettings& settings)
+ControllerDynamics::ControllerDynamics(const mjModel& plant_model, const control::ControllerSettings& settings)
     : controller_(plant_model, settings),
       M_(Eigen::MatrixXd::Zero(controller_.dof(), controller_.dof())),
       h_(Eigen::VectorXd::Zero(controller_.dof())),
@@ -23,4 +23,4 @@ void ControllerDynamics::inverse_dynamics(const Eigen::VectorXd& q, const Eigen:
   tau += h_;
 }
 
-}  // namespace tss::control
+}  // namespace tss::simulation

@@ -7,11 +7,11 @@
 #include "control/inverse_dynamics_controller.hpp"
 #include "scaling/dynamics_model.hpp"
 
-namespace tss::control {
+namespace tss::simulation {
 
 class ControllerDynamics final : public scaling::DynamicsModel {
  public:
-  ControllerDynamics(const mjModel& plant_model, const ControllerSettings& settings);
+  ControllerDynamics(const mjModel& plant_model, const control::ControllerSettings& settings);
 
   Eigen::Index dof() const override { return controller_.dof(); }
   void mass_matrix(const Eigen::VectorXd& q, Eigen::MatrixXd& M) override;
@@ -20,9 +20,9 @@ class ControllerDynamics final : public scaling::DynamicsModel {
                         Eigen::VectorXd& tau) override;
 
  private:
-  InverseDynamicsController controller_;  // its own mjData: the plant's controller is untouched
+  control::InverseDynamicsController controller_;  // its own mjData: the plant's controller is untouched
   Eigen::MatrixXd M_;
   Eigen::VectorXd h_, zero_;
 };
 
-}  // namespace tss::control
+}  // namespace tss::simulation

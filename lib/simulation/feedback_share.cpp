@@ -4,15 +4,15 @@
 
 #include "control/inverse_dynamics_controller.hpp"
 #include "estimation/joint_state_estimator.hpp"
-#include "simulation/position_sensor.hpp"
+#include "sensor/position_sensor.hpp"
 
 namespace tss::simulation {
 
 FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& s, int samples) {
   const Eigen::Index n = s.dof();
-  SensorSettings sensor_settings = s.sensor;
+  sensor::SensorSettings sensor_settings = s.sensor;
   sensor_settings.seed ^= 0x9e3779b97f4a7c15ull;  // independent of the run's own noise
-  PositionSensor sensor(sensor_settings);
+  sensor::PositionSensor sensor(sensor_settings);
   estimation::JointStateEstimator estimator(s.estimator);
   control::InverseDynamicsController controller(*s.model, s.controller);
 

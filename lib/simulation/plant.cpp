@@ -5,13 +5,13 @@
 namespace tss::simulation {
 
 Plant::Plant(const mjModel& model, double control_period, int substeps)
-    : model_(control::copy_model(model)), substeps_(substeps) {
+    : model_(mujoco_model::copy_model(model)), substeps_(substeps) {
   if (!(control_period > 0) || substeps < 1) {
     throw std::invalid_argument("plant: needs a positive control period and at least one substep");
   }
   if (model_->nq != model_->nv) throw std::invalid_argument("plant: only hinge and slide joints");
   model_->opt.timestep = control_period / substeps;
-  data_ = control::make_data(*model_);
+  data_ = mujoco_model::make_data(*model_);
   position_ = Eigen::VectorXd::Zero(model_->nq);
   velocity_ = Eigen::VectorXd::Zero(model_->nv);
   mj_forward(model_.get(), data_.get());

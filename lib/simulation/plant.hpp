@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "control/mujoco_ptr.hpp"
+#include "mujoco_model/mujoco_ptr.hpp"
 
 namespace tss::simulation {
 
@@ -29,8 +29,8 @@ class Plant {
  private:
   void read_state();
 
-  control::ModelPtr model_;
-  control::DataPtr data_;
+  mujoco_model::ModelPtr model_;
+  mujoco_model::DataPtr data_;
   int substeps_;
   Eigen::VectorXd position_, velocity_;
 };

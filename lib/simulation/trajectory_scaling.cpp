@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include "control/controller_dynamics.hpp"
 #include "io/input_error.hpp"
 #include "scaling/profile_scaling_system.hpp"
 #include "scaling/trajectory_scaling_system.hpp"
+#include "simulation/controller_dynamics.hpp"
 #include "simulation/feedback_share.hpp"
 
 namespace tss::simulation {
@@ -48,13 +48,13 @@ std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::M
     // 2000 samples is about 3.5 standard deviations).
     const FeedbackShare share = measure_feedback_share(s);
     scaling::FeedbackReserve reserve{1.2 * share.torque, 1.2 * share.torque_rate};
-    control::ControllerDynamics dynamics(*s.model, s.controller);
+    simulation::ControllerDynamics dynamics(*s.model, s.controller);
     return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, limits_at, std::move(reserve),
                                                            s.header.sample_time, s.scaling_settings);
   }
   const Eigen::Index n = s.dof();
   return std::make_unique<scaling::TrajectoryScalingSystem>(
-      s.path, std::make_unique<control::ControllerDynamics>(*s.model, s.controller),
+      s.path, std::make_unique<simulation::ControllerDynamics>(*s.model, s.controller),
       Eigen::Map<const Eigen::VectorXd>(s.controller.kp.data(), n),
       Eigen::Map<const Eigen::VectorXd>(s.controller.kd.data(), n), limits_at, s.header.sample_time,
       s.scaling_settings);

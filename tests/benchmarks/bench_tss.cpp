@@ -7,10 +7,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "control/controller_dynamics.hpp"
 #include "path/chain_rule.hpp"
 #include "scenario/manipulator_scenario.hpp"
 #include "scenario/yaml_map.hpp"
+#include "simulation/controller_dynamics.hpp"
 #include "simulation/trajectory_scaling.hpp"
 
 namespace {
@@ -35,7 +35,7 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
   // The torque of the last period: the controller model's torque of the motion the TSS
   // commanded then (the feedback of a perfectly tracking arm is zero), computed outside the
   // timing.
-  tss::control::ControllerDynamics model(*s.model, s.controller);
+  tss::simulation::ControllerDynamics model(*s.model, s.controller);
   Eigen::VectorXd torque(s.dof());
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(s.dof());
   tss::path::JointReference commanded(s.dof());

@@ -14,7 +14,7 @@ namespace {
 using control::InverseDynamicsController;
 
 struct Puma {
-  control::ModelPtr model = control::load_model(testing::model_path("puma560"));
+  mujoco_model::ModelPtr model = mujoco_model::load_model(testing::model_path("puma560"));
   control::ControllerSettings settings{std::vector<double>(6, 900.0), std::vector<double>(6, 60.0), 1.0};
 };
 

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "estimation/joint_state_estimator.hpp"
-#include "simulation/position_sensor.hpp"
+#include "sensor/position_sensor.hpp"
 
 namespace tss {
 namespace {
@@ -34,7 +34,7 @@ TEST(Kalman, EstimatesFarBetterThanFiniteDifferences) {
   const double T = 1e-3, sigma = 1e-4, A = 0.8, w = 2 * std::numbers::pi * 0.5;
   estimation::KalmanSettings settings{T, {100.0}, {sigma * sigma}};
   estimation::JointStateEstimator estimator(settings);
-  simulation::PositionSensor sensor({{sigma}, {0}, 99});
+  sensor::PositionSensor sensor({{sigma}, {0}, 99});
   Eigen::VectorXd q(1), z(1);
   double previous_z = 0, previous_difference = 0;
   double kalman_v = 0, kalman_a = 0, difference_v = 0, difference_a = 0;

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "scenario_files.hpp"
+#include "sensor/position_sensor.hpp"
 #include "simulation/manipulator_run.hpp"
-#include "simulation/position_sensor.hpp"
 
 namespace tss::simulation {
 namespace {
@@ -39,8 +39,8 @@ double worst_estimate_error(const io::Trace& trace, long joints) {
 }
 
 TEST(SensorFaults, FrequenciesMatchTheConfiguration) {
-  SensorSettings settings{{1e-4, 1e-4}, {0, 0}, 3, 0.02, 0.5, 0.1};
-  PositionSensor sensor(settings);
+  sensor::SensorSettings settings{{1e-4, 1e-4}, {0, 0}, 3, 0.02, 0.5, 0.1};
+  sensor::PositionSensor sensor(settings);
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(2);
   Eigen::VectorXd measured(2);
   long outliers = 0, dropouts = 0;

@@ -12,7 +12,8 @@
 #include <gtest/gtest.h>
 
 #include "control/inverse_dynamics_controller.hpp"
-#include "control/mujoco_ptr.hpp"
+#include "mujoco_model/model_layout.hpp"
+#include "mujoco_model/mujoco_ptr.hpp"
 #include "scenario_files.hpp"
 
 namespace tss {
@@ -103,7 +104,7 @@ Eigen::VectorXd dh_coriolis(const DhRobot& robot, const Eigen::VectorXd& q, cons
 // MuJoCo's M(q) and bias torque h(q, dq) (Coriolis, centrifugal, gravity).
 void mujoco_dynamics(const mjModel& m, const Eigen::VectorXd& q, const Eigen::VectorXd& dq, Eigen::MatrixXd& M,
                      Eigen::VectorXd& h) {
-  control::DataPtr d = control::make_data(m);
+  mujoco_model::DataPtr d = mujoco_model::make_data(m);
   for (int i = 0; i < m.nv; ++i) {
     d->qpos[i] = q[i];
     d->qvel[i] = dq[i];
@@ -159,7 +160,7 @@ std::vector<Eigen::VectorXd> poses(Eigen::Index n, const std::vector<std::vector
 
 void expect_model_matches(const std::string& name, const DhRobot& robot,
                           const std::vector<std::vector<double>>& named_poses) {
-  const control::ModelPtr model = control::load_model(testing::model_path(name));
+  const mujoco_model::ModelPtr model = mujoco_model::load_model(testing::model_path(name));
   const auto n = static_cast<Eigen::Index>(robot.links.size());
   ASSERT_EQ(model->nv, n);
   std::mt19937_64 rng(7);
@@ -197,7 +198,7 @@ TEST(Models, Planar2MatchesItsStatedParameters) {
 // The zero pose of the PUMA needs a well-known static torque on joint 2: every link from 2 on
 // hangs off its axis; joint 1 (vertical axis) and the wrist at zero carry none.
 TEST(Models, Puma560GravityAtZeroPoseIsOnTheShoulderAndElbow) {
-  const control::ModelPtr model = control::load_model(testing::model_path("puma560"));
+  const mujoco_model::ModelPtr model = mujoco_model::load_model(testing::model_path("puma560"));
   Eigen::MatrixXd M;
   Eigen::VectorXd h;
   mujoco_dynamics(*model, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), M, h);
@@ -272,15 +273,15 @@ void zero_pose_dynamics(const std::vector<ZeroPoseLink>& links, const Eigen::Vec
 }
 
 TEST(Models, Iiwa7LoadsAndHasTheControllerLayout) {
-  const control::ModelPtr model = control::load_model(testing::model_path("iiwa7"));
+  const mujoco_model::ModelPtr model = mujoco_model::load_model(testing::model_path("iiwa7"));
   ASSERT_EQ(model->nv, 7);
-  EXPECT_NO_THROW(control::check_model_layout(*model));
+  EXPECT_NO_THROW(mujoco_model::check_model_layout(*model));
   for (int i = 0; i < 7; ++i) EXPECT_EQ(model->jnt_type[i], mjJNT_HINGE);
 }
 
 // 2.7025 + 2.7258 + 3.175 + 2.73 + 1.69 + 1.8 + 0.4 kg, Drake's iiwa7 links 1 to 7.
 TEST(Models, Iiwa7TotalMassIsTheCitedSum) {
-  const control::ModelPtr model = control::load_model(testing::model_path("iiwa7"));
+  const mujoco_model::ModelPtr model = mujoco_model::load_model(testing::model_path("iiwa7"));
   EXPECT_NEAR(mj_getTotalmass(model.get()), 15.2233, 1e-12);
 }
 
@@ -289,7 +290,7 @@ TEST(Models, Iiwa7TotalMassIsTheCitedSum) {
 // table: 0.0668; 0.1845 + 0.1265; 0.400 + 0.067; 0.584 + 0.076; 0.800 + 0.0026; 0.880 + 0.0294.
 // Joint 4 (axis -y, 0.400 m further) likewise holds links 4 to 7. Joint 1 is vertical: none.
 TEST(Models, Iiwa7GravityWithTheArmHorizontalMatchesAHandComputation) {
-  const control::ModelPtr model = control::load_model(testing::model_path("iiwa7"));
+  const mujoco_model::ModelPtr model = mujoco_model::load_model(testing::model_path("iiwa7"));
   Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
   q[1] = pi / 2;
   Eigen::MatrixXd M;
@@ -305,7 +306,7 @@ TEST(Models, Iiwa7GravityWithTheArmHorizontalMatchesAHandComputation) {
 }
 
 TEST(Models, Iiwa7MatchesItsCitedTable) {
-  const control::ModelPtr model = control::load_model(testing::model_path("iiwa7"));
+  const mujoco_model::ModelPtr model = mujoco_model::load_model(testing::model_path("iiwa7"));
   for (const Eigen::VectorXd& q : poses(7, {{0, 0, 0, 0, 0, 0, 0}, {0, pi / 2, 0, 0, 0, 0, 0},
                                             {0.3, -0.8, 1.2, 1.4, -0.6, 1.0, 0.5}})) {
     Eigen::MatrixXd M_ref, M;
@@ -320,7 +321,7 @@ TEST(Models, Iiwa7MatchesItsCitedTable) {
 }
 
 TEST(Models, Iiwa7MassMatrixIsSymmetricPositiveDefinite) {
-  const control::ModelPtr model = control::load_model(testing::model_path("iiwa7"));
+  const mujoco_model::ModelPtr model = mujoco_model::load_model(testing::model_path("iiwa7"));
   std::mt19937_64 rng(2017);
   std::vector<std::uniform_real_distribution<double>> joint;
   for (int i = 0; i < 7; ++i) joint.emplace_back(model->jnt_range[2 * i], model->jnt_range[2 * i + 1]);
@@ -340,7 +341,7 @@ TEST(Models, ActuatorsAreTorqueMotorsWithTheStatedLimits) {
   for (const auto& [name, limits] : std::vector<std::pair<std::string, std::vector<double>>>{
            {"planar2", {60, 25}}, {"puma560", {100, 180, 90, 25, 20, 20}},
            {"iiwa7", {176, 176, 110, 110, 110, 40, 40}}}) {
-    const control::ModelPtr m = control::load_model(testing::model_path(name));
+    const mujoco_model::ModelPtr m = mujoco_model::load_model(testing::model_path(name));
     ASSERT_EQ(m->nu, static_cast<int>(limits.size()));
     for (int i = 0; i < m->nu; ++i) {
       EXPECT_TRUE(m->actuator_ctrllimited[i]);

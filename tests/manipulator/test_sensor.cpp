@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "simulation/position_sensor.hpp"
+#include "sensor/position_sensor.hpp"
 
 namespace tss {
 namespace {
 
-using simulation::PositionSensor;
-using simulation::SensorSettings;
+using sensor::PositionSensor;
+using sensor::SensorSettings;
 
 TEST(Sensor, NoiseHasTheConfiguredMeanAndStandardDeviation) {
   const SensorSettings settings{{1e-3, 5e-4, 0.0}, {0, 0, 0}, 11};

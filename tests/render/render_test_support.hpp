@@ -7,15 +7,15 @@
 #include <stdexcept>
 #include <string>
 
-#include "control/mujoco_ptr.hpp"
+#include "mujoco_model/mujoco_ptr.hpp"
 #include "render/image.hpp"
 
 namespace tss::render::testing {
 
-using control::DataPtr;
-using control::ModelPtr;
+using mujoco_model::DataPtr;
+using mujoco_model::ModelPtr;
 
-inline ModelPtr load_test_arm() { return control::load_model(TSS_RENDER_TEST_MODEL); }
+inline ModelPtr load_test_arm() { return mujoco_model::load_model(TSS_RENDER_TEST_MODEL); }
 
 // Variance of the grey level over all pixels (0 for a blank image).
 inline double grey_variance(const Image& image) {

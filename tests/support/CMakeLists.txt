@@ -4,9 +4,9 @@ find_library(GLPK_LIBRARY glpk REQUIRED)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 
 add_library(tss_test_oracle STATIC oracle.cpp)
-target_include_directories(tss_test_oracle PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/lib
+target_include_directories(tss_test_oracle PUBLIC ${PROJECT_SOURCE_DIR}/tests
                                            PRIVATE ${GLPK_INCLUDE_DIR})
-target_link_libraries(tss_test_oracle PRIVATE ${GLPK_LIBRARY})
+target_link_libraries(tss_test_oracle PUBLIC tss_filter_types PRIVATE ${GLPK_LIBRARY})
 
 add_executable(tss_test_oracle_tests test_oracle.cpp)
 target_link_libraries(tss_test_oracle_tests PRIVATE tss_test_oracle GTest::gtest_main)
@@ -16,7 +16,7 @@ gtest_discover_tests(tss_test_oracle_tests)
 # the fastest uniform slow-down of a time law. Include as "support/toppra.hpp" and
 # "support/uniform_slowdown.hpp".
 add_library(tss_test_topp STATIC toppra.cpp uniform_slowdown.cpp)
-target_include_directories(tss_test_topp PUBLIC ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/lib)
+target_include_directories(tss_test_topp PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(tss_test_topp PUBLIC tss_simulation tss_scenario tss_path tss_scaling Eigen3::Eigen)
 
 add_executable(tss_test_topp_tests toppra_test.cpp uniform_slowdown_test.cpp)

@@ -31,10 +31,10 @@
 
 #include <gtest/gtest.h>
 
-#include "control/controller_dynamics.hpp"
 #include "scaling/joint_limits.hpp"
 #include "scenario/manipulator_scenario.hpp"
 #include "scenario/yaml_map.hpp"
+#include "simulation/controller_dynamics.hpp"
 #include "simulation/manipulator_run.hpp"
 #include "simulation/trajectory_scaling.hpp"
 #include "support/toppra.hpp"
@@ -178,7 +178,7 @@ TEST(TimeOptimality, BothMethodsAgainstTheOracleAndTheUniformSlowdown) {
     const bool cyclic = scaled.path_type == "cyclic";
     const bool bound_holds = initial_limits_are_widest(scaled);
 
-    control::ControllerDynamics model(*scaled.model, scaled.controller);
+    simulation::ControllerDynamics model(*scaled.model, scaled.controller);
     const ToppraResult oracle = toppra(*scaled.path, model, simulation::to_scaling_limits(scaled.limits), kOracleIntervals);
     if (oracle.status != ToppraStatus::ok) {
       if (cyclic) {

@@ -12,12 +12,12 @@
 
 #include <gtest/gtest.h>
 
-#include "control/controller_dynamics.hpp"
 #include "path/line_path.hpp"
 #include "path/spline_path.hpp"
 #include "scaling/models.hpp"
 #include "scenario/manipulator_scenario.hpp"
 #include "scenario/yaml_map.hpp"
+#include "simulation/controller_dynamics.hpp"
 #include "simulation/manipulator_run.hpp"
 #include "simulation/trajectory_scaling.hpp"
 #include "support/toppra.hpp"
@@ -298,7 +298,7 @@ TEST(Toppra, MujocoArms) {
   for (const Case c : {Case{"planar2-line.yaml", 2.0}, Case{"planar2-torque-scaled.yaml", 0.4},
                        Case{"puma560-torque-scaled.yaml", 1.2}}) {
     const auto s = load(c.file);
-    control::ControllerDynamics model(*s.model, s.controller);
+    simulation::ControllerDynamics model(*s.model, s.controller);
     const auto limits = to_vectors(s.limits);
     const ToppraResult r = toppra(*s.path, model, limits);
     ASSERT_EQ(r.status, ToppraStatus::ok) << c.file;
