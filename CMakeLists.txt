@@ -25,8 +25,21 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(mujoco REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(lib)
 add_subdirectory(app)
+
+# `cmake --install`: the libraries and their headers, the tss program and a package config, so
+# that another project builds against them with find_package(tss) (tests/install).
+include(CMakePackageConfigHelpers)
+set(TSS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tss)
+install(EXPORT tssTargets NAMESPACE tss:: DESTINATION ${TSS_CMAKE_DIR})
+configure_package_config_file(cmake/tssConfig.cmake.in ${PROJECT_BINARY_DIR}/tssConfig.cmake
+                              INSTALL_DESTINATION ${TSS_CMAKE_DIR})
+# 0.x: a minor version may change the interface.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/tssConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/tssConfig.cmake ${PROJECT_BINARY_DIR}/tssConfigVersion.cmake
+        DESTINATION ${TSS_CMAKE_DIR})
 
 if(TSS_BUILD_TESTS OR TSS_BUILD_BENCHMARKS)
   enable_testing()

@@ -7,6 +7,8 @@ set(TSS_BLOCKS io filter path scaling estimation sensor mujoco_model control sce
 # the folder that no earlier call in the folder claimed. They are linked into an include folder
 # of the target's own, <build>/include/<target>/<module>/, so "module/header.hpp" is found only
 # by code that links TARGET: a module cannot use a header of a library it does not depend on.
+# Installed, the headers go to <prefix>/include/tss/<module>/ and TARGET is exported as
+# tss::<module name without tss_> (tssTargets.cmake, see the top-level CMakeLists.txt).
 function(tss_target_headers target)
   get_filename_component(module ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   get_directory_property(claimed TSS_CLAIMED_HEADERS)
@@ -31,7 +33,12 @@ function(tss_target_headers target)
   else()
     set(scope PUBLIC)
   endif()
-  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${root}>)
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${root}>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tss>)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tss/${module})
+  string(REGEX REPLACE "^tss_" "" export_name ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  install(TARGETS ${target} EXPORT tssTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
 foreach(block IN LISTS TSS_BLOCKS)
