@@ -84,7 +84,7 @@ TEST(Kalman, CommandedAccelerationRemovesTheLag) {
     estimation::KalmanSettings settings{T, {50.0}, {noise * noise + 1e-14}};
     settings.commanded_acceleration = with_input;
     estimation::JointStateEstimator estimator(settings);
-    simulation::PositionSensor sensor({{noise}, {0}, 7});
+    sensor::PositionSensor sensor({{noise}, {0}, 7});
     std::mt19937_64 random(11);
     std::uniform_real_distribution<double> draw(-20, 20);
     Eigen::VectorXd q(1), z(1), command = Eigen::VectorXd::Zero(1);
