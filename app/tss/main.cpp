@@ -69,6 +69,7 @@ std::string unknown_subcommand(int argc, char** argv, const std::vector<std::str
 
 int run_command(const std::string& scenario, const tss::runner::RunOptions& options) {
   const tss::runner::RunReport report = tss::runner::run_scenario_file(scenario, options);
+  for (const auto& note : report.notes) std::fprintf(stderr, "tss: note: %s\n", note.c_str());
   for (const auto& file : report.files) std::printf("wrote %s\n", file.string().c_str());
   return kSuccess;
 }

@@ -1,5 +1,6 @@
 #include "control/inverse_dynamics_controller.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -28,11 +29,20 @@ InverseDynamicsController::InverseDynamicsController(const mjModel& plant_model,
 
   kp_ = Eigen::Map<const Eigen::VectorXd>(settings.kp.data(), n);
   kd_ = Eigen::Map<const Eigen::VectorXd>(settings.kd.data(), n);
+  const bool fallback = !settings.torque_min.empty();
+  if (fallback && (settings.torque_min.size() != static_cast<std::size_t>(n) ||
+                   settings.torque_max.size() != static_cast<std::size_t>(n))) {
+    throw std::invalid_argument("controller: torque_min and torque_max need one entry per joint");
+  }
+  // Saturation: the motor's range where it has one, else the settings' (the scenario's limits).
+  const mujoco_model::ModelActuation actuation = mujoco_model::model_actuation(*model_);
   torque_min_.resize(n);
   torque_max_.resize(n);
   for (int i = 0; i < n; ++i) {
-    torque_min_[i] = model_->actuator_ctrlrange[2 * i];
-    torque_max_[i] = model_->actuator_ctrlrange[2 * i + 1];
+    const mujoco_model::JointActuation& a = actuation.joints[static_cast<std::size_t>(i)];
+    const auto j = static_cast<std::size_t>(i);
+    torque_min_[i] = std::isfinite(a.torque_min) || !fallback ? a.torque_min : settings.torque_min[j];
+    torque_max_[i] = std::isfinite(a.torque_max) || !fallback ? a.torque_max : settings.torque_max[j];
   }
   bias_ = Eigen::VectorXd::Zero(n);
   command_ = Eigen::VectorXd::Zero(n);

@@ -5,7 +5,8 @@
 // centrifugal and gravity terms (mj_rne without acceleration) plus the model's viscous joint
 // damping times q^'. Coulomb friction (frictionloss) is not compensated: its sign would follow
 // a noisy velocity estimate. Both come from the controller's OWN copy of the model (optionally
-// with scaled masses) and its own mjData; saturation is at the actuators' ctrlrange.
+// with scaled masses) and its own mjData; saturation is at the motors' range, or where a joint's
+// motor has none (or it has no motor), at the settings' torque_min / torque_max.
 // Units: rad, rad/s, rad/s^2, N m. No method allocates after construction.
 
 #include <Eigen/Core>

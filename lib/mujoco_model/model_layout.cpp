@@ -1,31 +1,86 @@
 #include "mujoco_model/model_layout.hpp"
 
+#include <algorithm>
 #include <stdexcept>
-#include <string>
 
 namespace tss::mujoco_model {
 
+namespace {
+
+std::string joint_label(const mjModel& m, int i) {
+  const char* name = mj_id2name(&m, mjOBJ_JOINT, i);
+  std::string label = "joint " + std::to_string(i + 1);
+  if (name != nullptr && *name != '\0') label += " ('" + std::string(name) + "')";
+  return label;
+}
+
+std::string actuator_label(const mjModel& m, int k) {
+  const char* name = mj_id2name(&m, mjOBJ_ACTUATOR, k);
+  std::string label = "actuator " + std::to_string(k + 1);
+  if (name != nullptr && *name != '\0') label += " ('" + std::string(name) + "')";
+  return label;
+}
+
+// A motor: on one joint, force = gain * ctrl with no bias, no activation dynamics.
+bool is_motor(const mjModel& m, int k) {
+  return m.actuator_trntype[k] == mjTRN_JOINT && m.actuator_dyntype[k] == mjDYN_NONE &&
+         m.actuator_gaintype[k] == mjGAIN_FIXED && m.actuator_biastype[k] == mjBIAS_NONE &&
+         m.actuator_gainprm[mjNGAIN * k] != 0 && m.actuator_gear[6 * k] != 0;
+}
+
+}  // namespace
+
 void check_model_layout(const mjModel& m) {
-  if (m.nv < 1 || m.njnt != m.nv || m.nq != m.nv || m.nu != m.nv) {
-    throw std::invalid_argument("controller: the model needs one actuated hinge or slide joint per "
-                                "degree of freedom (njnt = nq = nv = nu)");
+  if (m.njnt < 1 || m.njnt != m.nv || m.nq != m.nv) {
+    throw std::invalid_argument("the model needs hinge or slide joints only, at least one (njnt = nq = nv; found njnt " +
+                                std::to_string(m.njnt) + ", nq " + std::to_string(m.nq) + ", nv " +
+                                std::to_string(m.nv) + ")");
   }
-  for (int i = 0; i < m.nu; ++i) {
-    const std::string which = "actuator " + std::to_string(i + 1);
+  for (int i = 0; i < m.njnt; ++i) {
     if (m.jnt_type[i] != mjJNT_HINGE && m.jnt_type[i] != mjJNT_SLIDE) {
-      throw std::invalid_argument("controller: joint " + std::to_string(i + 1) +
-                                  " is neither a hinge nor a slide");
+      throw std::invalid_argument(joint_label(m, i) + " is neither a hinge nor a slide");
     }
-    if (m.actuator_trntype[i] != mjTRN_JOINT || m.actuator_trnid[2 * i] != i) {
-      throw std::invalid_argument("controller: " + which + " must drive joint " + std::to_string(i + 1));
+  }
+}
+
+ModelActuation model_actuation(const mjModel& m) {
+  ModelActuation out;
+  out.joints.resize(static_cast<std::size_t>(m.njnt));
+  for (int k = 0; k < m.nu; ++k) {
+    const int joint = m.actuator_trntype[k] == mjTRN_JOINT ? m.actuator_trnid[2 * k] : -1;
+    if (!is_motor(m, k) || out.joints[static_cast<std::size_t>(joint)].motor >= 0) {
+      out.ignored.push_back(k);
+      continue;
     }
-    if (m.actuator_gear[6 * i] != 1 || m.actuator_gainprm[mjNGAIN * i] != 1 ||
-        m.actuator_biastype[i] != mjBIAS_NONE) {
-      throw std::invalid_argument("controller: " + which + " must be a motor with gear 1");
+    JointActuation& a = out.joints[static_cast<std::size_t>(joint)];
+    const double gear = m.actuator_gear[6 * k];
+    a.motor = k;
+    a.gain = gear * m.actuator_gainprm[mjNGAIN * k];
+    if (m.actuator_ctrllimited[k]) {
+      const double lo = a.gain * m.actuator_ctrlrange[2 * k], hi = a.gain * m.actuator_ctrlrange[2 * k + 1];
+      a.torque_min = std::max(a.torque_min, std::min(lo, hi));
+      a.torque_max = std::min(a.torque_max, std::max(lo, hi));
     }
-    if (!m.actuator_ctrllimited[i]) {
-      throw std::invalid_argument("controller: " + which + " needs ctrlrange (the torque limit)");
+    if (m.actuator_forcelimited[k]) {
+      const double lo = gear * m.actuator_forcerange[2 * k], hi = gear * m.actuator_forcerange[2 * k + 1];
+      a.torque_min = std::max(a.torque_min, std::min(lo, hi));
+      a.torque_max = std::min(a.torque_max, std::max(lo, hi));
     }
+  }
+  if (!out.ignored.empty()) {
+    out.note = "ignored (not a motor on one joint; the controller's torques go through motors or as "
+               "generalised forces):";
+    for (const int k : out.ignored) out.note += " " + actuator_label(m, k);
+  }
+  return out;
+}
+
+void disable_ignored(mjModel& m, const ModelActuation& actuation) {
+  for (const int k : actuation.ignored) {
+    m.actuator_gaintype[k] = mjGAIN_FIXED;
+    m.actuator_biastype[k] = mjBIAS_NONE;
+    std::fill_n(m.actuator_gainprm + mjNGAIN * k, mjNGAIN, 0.0);
+    std::fill_n(m.actuator_biasprm + mjNBIAS * k, mjNBIAS, 0.0);
   }
 }
 

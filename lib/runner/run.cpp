@@ -156,7 +156,10 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
                       " samples x " + std::to_string(loaded.columns) + " columns), but only " + megabytes(free) +
                       " are free where " + dir.string() + " goes");
   }
-  RunReport report{loaded.name, dir, {}};
+  RunReport report{loaded.name, dir, {}, {}};
+  if (loaded.manipulator && !loaded.manipulator->model_note.empty()) {
+    report.notes.push_back(loaded.manipulator->model_note);
+  }
   const std::filesystem::path& staging = folder.staging();
   try {
     ScenarioRun run;

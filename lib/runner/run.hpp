@@ -32,6 +32,7 @@ struct RunReport {
   std::string name;
   std::filesystem::path output_dir;
   std::vector<std::filesystem::path> files;  // written, in order
+  std::vector<std::string> notes;            // what the run ignored (summary.json has them too)
 };
 
 class OutputError : public std::runtime_error {

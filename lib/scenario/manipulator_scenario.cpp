@@ -229,9 +229,11 @@ JointLimits read_limits(const YamlMap& limits, long n, const mjModel& model, con
   read("jerk", out.jerk, Sign::zero_inside);
   read("torque", out.torque, Sign::any);
   read("torque_rate", out.torque_rate, Sign::zero_inside);
+  const mujoco_model::ModelActuation actuation = mujoco_model::model_actuation(model);
   for (long i = 0; i < n; ++i) {
     const auto [lo, hi] = out.torque[static_cast<std::size_t>(i)];
-    const double act_lo = model.actuator_ctrlrange[2 * i], act_hi = model.actuator_ctrlrange[2 * i + 1];
+    const mujoco_model::JointActuation& motor = actuation.joints[static_cast<std::size_t>(i)];
+    const double act_lo = motor.torque_min, act_hi = motor.torque_max;
     if (lo < act_lo || hi > act_hi) {
       limits.fail("torque", "joint " + std::to_string(i + 1) + ": [" + format_number(lo) + ", " +
                                 format_number(hi) + "] N m exceeds the actuator range [" +
@@ -261,7 +263,7 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
   s.model_file = root.text("model");
   if (s.model_file.is_relative()) s.model_file = file.parent_path() / s.model_file;
   s.model = read_model(root, s.model_file);
-  const long n = s.model->nu;
+  const long n = s.model->njnt;
 
   const long substeps = root.integer("physics_substeps");
   if (substeps < 1 || substeps > 1000) root.fail("physics_substeps", "expected a whole number in [1, 1000]");
@@ -331,6 +333,12 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
   law.finish();
 
   s.limits = read_limits(root.map("limits"), n, *s.model, nullptr);
+  // Where the model gives a joint no motor range, the commanded torque saturates at its limit.
+  for (const auto& [lo, hi] : s.limits.torque) {
+    s.controller.torque_min.push_back(lo);
+    s.controller.torque_max.push_back(hi);
+  }
+  s.model_note = mujoco_model::model_actuation(*s.model).note;
   if (root.has("limit_changes")) {
     double last_t = 0;
     for (const YamlMap& row : root.maps("limit_changes")) {

@@ -35,6 +35,8 @@ struct ManipulatorScenario {
   std::filesystem::path file;
   std::filesystem::path model_file;     // resolved against the scenario's folder
   std::shared_ptr<const mjModel> model;  // as loaded and checked (timestep not yet set)
+  std::string model_note;                // what of the model is ignored (its actuators that are
+                                         // not motors), or empty; the run reports it
   int physics_substeps = 1;              // physics steps per control period
   sensor::SensorSettings sensor;
   estimation::KalmanSettings estimator;  // sample_time = header.sample_time

@@ -64,6 +64,7 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   summary.violations.assign(static_cast<std::size_t>(n), {});
   summary.max_tracking_error.assign(static_cast<std::size_t>(n), 0.0);
   summary.saturated_samples.assign(static_cast<std::size_t>(n), 0);
+  if (!scenario.model_note.empty()) summary.notes.push_back(scenario.model_note);
 
   ClosedLoop loop(scenario, std::move(source));
   const auto& torque_min = loop.controller().torque_min();
@@ -165,6 +166,9 @@ std::string manipulator_summary_json(const ManipulatorSummary& summary) {
   write_vector(json, "max_tracking_error", summary.max_tracking_error);
   json.begin_array("saturated_samples");
   for (const long count : summary.saturated_samples) json.value("", count);
+  json.end_array();
+  json.begin_array("notes");
+  for (const std::string& note : summary.notes) json.value("", note);
   json.end_array();
   json.value("real_time_factor", summary.real_time_factor);
   json.begin_object("step_time");

@@ -42,6 +42,7 @@ struct ManipulatorSummary {
   double real_time_factor = 0;              // simulated time / wall-clock time of the run
   double mean_step_seconds = 0, max_step_seconds = 0;        // one control period, with physics
   double mean_control_seconds = 0, max_control_seconds = 0;  // sensor, Kalman, source, IDC only
+  std::vector<std::string> notes;  // what of the scenario the run ignored (the model's servos)
 };
 
 struct ManipulatorRunResult {

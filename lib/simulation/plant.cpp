@@ -9,7 +9,9 @@ Plant::Plant(const mjModel& model, double control_period, int substeps)
   if (!(control_period > 0) || substeps < 1) {
     throw std::invalid_argument("plant: needs a positive control period and at least one substep");
   }
-  if (model_->nq != model_->nv) throw std::invalid_argument("plant: only hinge and slide joints");
+  mujoco_model::check_model_layout(*model_);
+  actuation_ = mujoco_model::model_actuation(*model_);
+  mujoco_model::disable_ignored(*model_, actuation_);
   model_->opt.timestep = control_period / substeps;
   data_ = mujoco_model::make_data(*model_);
   position_ = Eigen::VectorXd::Zero(model_->nq);
@@ -27,7 +29,14 @@ void Plant::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
 }
 
 void Plant::advance(const Eigen::VectorXd& tau) {
-  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = tau[i];
+  for (int i = 0; i < model_->nv; ++i) {
+    const mujoco_model::JointActuation& a = actuation_.joints[static_cast<std::size_t>(i)];
+    if (a.motor >= 0) {
+      data_->ctrl[a.motor] = tau[i] / a.gain;
+    } else {
+      data_->qfrc_applied[i] = tau[i];
+    }
+  }
   for (int k = 0; k < substeps_; ++k) mj_step(model_.get(), data_.get());
   read_state();
 }

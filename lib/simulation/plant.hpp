@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "mujoco_model/model_layout.hpp"
 #include "mujoco_model/mujoco_ptr.hpp"
 
 namespace tss::simulation {
@@ -17,7 +18,8 @@ class Plant {
   Eigen::Index dof() const { return position_.size(); }
   // Places the arm at q with velocity dq (time 0) and recomputes the derived quantities.
   void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
-  // Holds the actuator torques tau [N m] for one control period. Allocates nothing.
+  // Holds the joint torques tau [N m] for one control period, through each joint's motor or as a
+  // generalised force (mujoco_model/model_layout.hpp). Allocates nothing.
   void advance(const Eigen::VectorXd& tau);
 
   double time() const { return data_->time; }                  // [s]
@@ -32,6 +34,7 @@ class Plant {
   mujoco_model::ModelPtr model_;
   mujoco_model::DataPtr data_;
   int substeps_;
+  mujoco_model::ModelActuation actuation_;
   Eigen::VectorXd position_, velocity_;
 };
 

@@ -168,12 +168,13 @@ TEST(ManipulatorScenario, InitialConfigurationOutsideTheRange) {
   expect_error("initial", text, "initial", 31, "joint 1 starts at 3.5 rad, outside its range");
 }
 
-TEST(ManipulatorScenario, ModelWithoutTorqueMotors) {
-  const auto xml = testing::write_scenario("no-motor-xml", "").parent_path() / "no_motor.xml";
-  std::ofstream(xml) << "<mujoco><worldbody><body><joint name=\"j\" type=\"hinge\"/>"
+// A model without motors is fine (own_model_test.cpp); one with a free joint is not.
+TEST(ManipulatorScenario, ModelWithAFreeJoint) {
+  const auto xml = testing::write_scenario("free-joint-xml", "").parent_path() / "free_joint.xml";
+  std::ofstream(xml) << "<mujoco><worldbody><body><freejoint name=\"j\"/>"
                         "<geom type=\"sphere\" size=\"0.1\"/></body></worldbody></mujoco>";
   const std::string text = replace(planar2_yaml(), testing::model_path("planar2").string(), xml.string());
-  expect_error("no-motor", text, "model", 5, "unsupported model");
+  expect_error("free-joint", text, "model", 5, "hinge or slide");
 }
 
 TEST(ManipulatorScenario, ConstantSpeedRampsLongerThanThePath) {
