@@ -4,7 +4,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -80,8 +79,11 @@ Matrix3T<F> dead_beat_gain(F T) {
 bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 bool same(const Bounds& a, const Bounds& b) {
-  static_assert(sizeof(Bounds) == 6 * sizeof(double));  // no padding: bytes are the six values
-  return std::memcmp(&a, &b, sizeof(Bounds)) == 0;
+  // Every step compares its bounds with the last ones: no library call, no early exit.
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  return ((bits(a.dx_min) ^ bits(b.dx_min)) | (bits(a.dx_max) ^ bits(b.dx_max)) | (bits(a.ddx_min) ^ bits(b.ddx_min)) |
+          (bits(a.ddx_max) ^ bits(b.ddx_max)) | (bits(a.dddx_min) ^ bits(b.dddx_min)) |
+          (bits(a.dddx_max) ^ bits(b.dddx_max))) == 0;
 }
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
@@ -281,11 +283,19 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
 }
 
 JerkInterval JerkFilter::viable_state_interval(const Bounds& b) {
-  ViableMemo& m = viable_memo_;
-  if (!(m.valid && same(m.dx, state_.dx) && same(m.ddx, state_.ddx) && same(m.bounds, b))) {
-    m = {state_.dx, state_.ddx, b, viable_jerk_interval(state_.dx, state_.ddx, b, T_), true};
+  AccelerationMemo& m = state_acceleration_;
+  if (!(m.valid && same(m.part.ddx, state_.ddx))) m = {viable_acceleration(state_.ddx, b, T_), false, true};
+  return viable_jerk_interval(state_.dx, m.part, b, T_);
+}
+
+bool JerkFilter::zero_jerk_viable(const Reference& reference, const Bounds& b) {
+  AccelerationMemo& m = reference_acceleration_;
+  if (!(m.valid && same(m.part.ddx, reference.ddr))) {
+    const ViableAcceleration part = viable_acceleration(reference.ddr, b, T_);
+    m = {part, within_interval(0.0, part.jerk), true};
   }
-  return m.interval;
+  if (velocity_bounds_out_of_reach(reference.dr, m.part, b, T_)) return m.zero_within;
+  return within_interval(0.0, viable_jerk_interval(reference.dr, m.part, b, T_));
 }
 
 bool JerkFilter::dead_beat_first_jerk_out(double e, double de, double dde, const BoundsTerms& t) const {
@@ -336,8 +346,7 @@ bool JerkFilter::too_far_to_land(double e, double x, double r, const FarTerms& t
   return std::abs(e + terms.e4_part) > t.far_threshold + 256 * kEpsilon * (scale_e + terms.slack_rest);
 }
 
-double JerkFilter::decide(const Reference& reference, const Bounds& b) {
-  candidate_.valid = false;
+double JerkFilter::decide_full(const Reference& reference, const Bounds& b) {
   const double e = state_.x - reference.r;
   const double de = state_.dx - reference.dr;
   const double dde = state_.ddx - reference.ddr;
@@ -348,39 +357,32 @@ double JerkFilter::decide(const Reference& reference, const Bounds& b) {
     return reference.ddr == 0 ||
            within_interval(0.0, viable_jerk_interval(reference.dr, reference.ddr, b, T_));
   };
-  if (!fast_) {
-    if (reference_feasible(reference, b) && on_reference(e, de, dde, reference, T_) && zero_jerk_viable()) {
-      state_ = {reference.r, reference.dr, reference.ddr};
-      return 0;
-    }
-    if (const auto landing = dead_beat(e, de, dde); dead_beat_feasible(landing, reference, b)) {
-      return std::clamp(landing[0], b.dddx_min, b.dddx_max);
-    }
-    if (const auto first = four_sample_landing(reference, b); first[0] <= first[1]) {
-      return std::clamp(surface_jerk(reference, b), first[0], first[1]);
-    }
-    return surface_jerk(reference, b);
+  if (reference_feasible(reference, b) && on_reference(e, de, dde, reference, T_) && zero_jerk_viable()) {
+    state_ = {reference.r, reference.dr, reference.ddr};
+    return 0;
   }
+  if (const auto landing = dead_beat(e, de, dde); dead_beat_feasible(landing, reference, b)) {
+    return std::clamp(landing[0], b.dddx_min, b.dddx_max);
+  }
+  if (const auto first = four_sample_landing(reference, b); first[0] <= first[1]) {
+    return std::clamp(surface_jerk(reference, b), first[0], first[1]);
+  }
+  return surface_jerk(reference, b);
+}
 
-  // The same decision; the memos are keyed on every input of what they hold.
-  ReferenceMemo& m = reference_memo_;
-  if (!(m.valid && same(m.dr, reference.dr) && same(m.ddr, reference.ddr) && same(m.bounds, b))) {
-    m = {reference.dr, reference.ddr, b, bounds_terms(b), reference_feasible(reference, b), -1, true};
-  }
-  if (m.feasible && on_reference(e, de, dde, reference, T_)) {
-    if (m.zero_jerk_viable < 0) m.zero_jerk_viable = zero_jerk_viable() ? 1 : 0;
-    if (m.zero_jerk_viable != 0) {
-      state_ = {reference.r, reference.dr, reference.ddr};
-      return 0;
-    }
-  }
-  if (!dead_beat_first_jerk_out(e, de, dde, m.terms)) {
+double JerkFilter::decide_fast(const Reference& reference, const Bounds& b, bool feasible) {
+  candidate_.valid = false;
+  const double e = state_.x - reference.r;
+  const double de = state_.dx - reference.dr;
+  const double dde = state_.ddx - reference.ddr;
+  const BoundsTerms& t = bounds_memo_.terms;
+  if (!dead_beat_first_jerk_out(e, de, dde, t)) {
     if (const auto landing = dead_beat(e, de, dde); dead_beat_feasible(landing, reference, b)) {
       return std::clamp(landing[0], b.dddx_min, b.dddx_max);
     }
   }
-  const FarTerms far = far_terms(reference, de, dde, m.terms);
-  if (!too_far_to_land(e, state_.x, reference.r, far, m.terms)) {
+  const FarTerms far = far_terms(reference, de, dde, t);
+  if (!too_far_to_land(e, state_.x, reference.r, far, t)) {
     if (const auto first = four_sample_landing(reference, b); first[0] <= first[1]) {
       return std::clamp(surface_jerk(reference, b), first[0], first[1]);
     }
@@ -388,27 +390,25 @@ double JerkFilter::decide(const Reference& reference, const Bounds& b) {
   const double jerk = surface_jerk(reference, b);
   if (candidate_.valid) {
     // The full-bound jerk from the side hint: what the next sample needs to take it again.
-    cruise_ = {state_.dx, state_.ddx, reference.dr, reference.ddr, b, de, dde,
+    cruise_ = {state_.dx, state_.ddx, reference.dr, reference.ddr, de, dde,
                dead_beat_gain_[0][1] * de, dead_beat_gain_[0][2] * dde, far,
-               m.feasible, candidate_.e1_part, candidate_.offset, jerk, side_ == SurfaceSide::below, true};
+               feasible, candidate_.e1_part, candidate_.offset, jerk, side_ == SurfaceSide::below, true};
   }
   return jerk;
 }
 
-// Exactly what decide() does on these inputs when the key matches: the reference's
+// Exactly what decide_full() does on these inputs when the key matches: the reference's
 // feasibility, the viable interval (so the jerk), the stop limits and the next state's stop
-// depend only on the key; what depends on x and r is evaluated as decide() evaluates it.
-bool JerkFilter::cruise(const Reference& reference, const Bounds& b, double& jerk) {
+// depend only on the key; what depends on x and r is evaluated as decide_full() evaluates it.
+bool JerkFilter::cruise(const Reference& reference, double& jerk) {
   const Cruise& c = cruise_;
   if (!(c.valid && same(c.dx, state_.dx) && same(c.ddx, state_.ddx) && same(c.dr, reference.dr) &&
-        same(c.ddr, reference.ddr) && same(c.bounds, b))) {
+        same(c.ddr, reference.ddr))) {
     return false;
   }
   const double e = state_.x - reference.r;
   if (c.feasible && on_reference(e, c.de, c.dde, reference, T_)) return false;
-  // The reference memo is the one of this key: decide() made it for the cruise sample, and
-  // nothing has replaced it since (any other decision invalidates the cruise).
-  const BoundsTerms& t = reference_memo_.terms;
+  const BoundsTerms& t = bounds_memo_.terms;
   const double u0 = dead_beat_gain_[0][0] * e + c.u0_de + c.u0_dde;
   if (u0 >= t.jerk_low && u0 <= t.jerk_high) return false;
   if (!too_far_to_land(e, state_.x, reference.r, c.far, t)) return false;
@@ -420,10 +420,21 @@ bool JerkFilter::cruise(const Reference& reference, const Bounds& b, double& jer
   return true;
 }
 
+void JerkFilter::use_bounds(const Bounds& b) {
+  // within()'s limits, computed as within() computes them.
+  const auto low = [](double bound) { return bound - precision::bound_slack_relative * std::max(1.0, std::abs(bound)); };
+  const auto high = [](double bound) { return bound + precision::bound_slack_relative * std::max(1.0, std::abs(bound)); };
+  bounds_memo_ = {b, bounds_terms(b), low(b.dx_min), high(b.dx_max), low(b.ddx_min), high(b.ddx_max), true};
+  reference_acceleration_.valid = false;
+  state_acceleration_.valid = false;
+  cruise_.valid = false;
+}
+
 Sample JerkFilter::step(const Reference& reference, const Bounds& b) {
   double jerk = 0;
   if (fast_) {
-    if (cruise(reference, b, jerk)) {
+    if (!(bounds_memo_.valid && same(bounds_memo_.bounds, b))) use_bounds(b);
+    if (cruise(reference, jerk)) {
       // The jerk was zeroed (or not) when the cruise was recorded: the same test on the same
       // jerk and bounds.
       ++cruise_samples_;
@@ -431,23 +442,25 @@ Sample JerkFilter::step(const Reference& reference, const Bounds& b) {
       state_ = integrate_one(state_, jerk);
       return out;
     }
-    // Resting on the reference: decide()'s first branch, with the memo of what depends only on
-    // (dr, ddr, bounds) found true.
-    const ReferenceMemo& m = reference_memo_;
-    if (m.valid && m.feasible && m.zero_jerk_viable > 0 && same(m.dr, reference.dr) && same(m.ddr, reference.ddr) &&
-        same(m.bounds, b) &&
-        on_reference(state_.x - reference.r, state_.dx - reference.dr, state_.ddx - reference.ddr, reference, T_)) {
-      cruise_.valid = false;
+    cruise_.valid = false;
+    // decide_full()'s first branch: resting on the reference.
+    const BoundsMemo& m = bounds_memo_;
+    const bool feasible = reference.dr >= m.dx_low && reference.dr <= m.dx_high && reference.ddr >= m.ddx_low &&
+                          reference.ddr <= m.ddx_high;
+    if (feasible &&
+        on_reference(state_.x - reference.r, state_.dx - reference.dr, state_.ddx - reference.ddr, reference, T_) &&
+        (reference.ddr == 0 || zero_jerk_viable(reference, b))) {
       state_ = {reference.r, reference.dr, reference.ddr};
       const Sample out{state_, 0.0};
       state_ = integrate_one(state_, 0.0);
       return out;
     }
+    jerk = decide_fast(reference, b, feasible);
+  } else {
+    jerk = decide_full(reference, b);
   }
-  cruise_.valid = false;
-  jerk = decide(reference, b);
   if (std::abs(jerk) < precision::zero_jerk_relative * (b.dddx_max - b.dddx_min)) jerk = 0;
-  if (cruise_.valid) cruise_.jerk = jerk;  // recorded by decide(): keep it zeroed as output
+  if (cruise_.valid) cruise_.jerk = jerk;  // recorded by decide_fast(): keep it zeroed as output
   const Sample out{state_, jerk};
   state_ = integrate_one(state_, jerk);
   return out;

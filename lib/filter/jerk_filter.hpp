@@ -100,9 +100,12 @@ class JerkFilter final : public TrajectoryFilter {
   double half_T2_ = 0, sixth_T3_ = 0;
 
   // The jerk of the whole decision, before the rounding residue is zeroed.
-  double decide(const Reference& reference, const Bounds& bounds);
-  // Decision::fast only: the cruise decision again, or false (then decide()).
-  bool cruise(const Reference& reference, const Bounds& bounds, double& jerk);
+  double decide_full(const Reference& reference, const Bounds& bounds);
+  // Decision::fast, after the cruise and resting tests of step() failed: the rest of the same
+  // decision (feasible: reference_feasible).
+  double decide_fast(const Reference& reference, const Bounds& bounds, bool feasible);
+  // Decision::fast only: the cruise decision again, or false (then decide_fast()).
+  bool cruise(const Reference& reference, double& jerk);
   // The parts of too_far_to_land's test that do not depend on the positions x and r.
   struct FarTerms {
     double e4_part = 0;       // E4 - e, E4 = e + 4 T de + 8 T^2 dde
@@ -110,7 +113,7 @@ class JerkFilter final : public TrajectoryFilter {
     double sum_rest = 0;      // S - g_e a_e
     double slack_rest = 0;    // T a_de + T^2 a_dde
   };
-  // What depends only on the bounds (and T): computed when the reference memo is.
+  // What depends only on the bounds (and T).
   struct BoundsTerms {
     double jerk_low = 0, jerk_high = 0;  // within()'s limits for a jerk
     double unit_jerk = 1;                // max(1, J), J the larger jerk bound
@@ -124,7 +127,12 @@ class JerkFilter final : public TrajectoryFilter {
   bool too_far_to_land(double e, double x, double r, const FarTerms& terms, const BoundsTerms& bounds) const;
   // dead_beat(e, de, dde)[0] outside the jerk bounds: the first test of dead_beat_feasible.
   bool dead_beat_first_jerk_out(double e, double de, double dde, const BoundsTerms& bounds) const;
+  // Decision::fast: the bounds memo made for these bounds (the memos keyed on them cleared).
+  void use_bounds(const Bounds& bounds);
   JerkInterval viable_state_interval(const Bounds& bounds);
+  // within_interval(0, viable_jerk_interval(dr, ddr)) for ddr != 0: jerk 0 keeps the reference
+  // viable (a step or a ramp within the bounds stays viable).
+  bool zero_jerk_viable(const Reference& reference, const Bounds& bounds);
 
   bool fast_ = true;
   long cruise_samples_ = 0;
@@ -133,27 +141,24 @@ class JerkFilter final : public TrajectoryFilter {
   std::array<double, 3> gain_column_max_{};
   double gain_error_ = 1;
 
-  // Memo of reference_feasible and of the zero-jerk viability, keyed on (dr, ddr, bounds).
-  struct ReferenceMemo {
-    double dr = 0, ddr = 0;
+  // Decision::fast: what depends only on the bounds, made again when they change bit for bit.
+  // The memos below are made under these bounds: cleared with them, so not keyed on them.
+  struct BoundsMemo {
     Bounds bounds;
     BoundsTerms terms;
-    bool feasible = false;
-    signed char zero_jerk_viable = -1;  // -1: not evaluated
+    double dx_low = 0, dx_high = 0, ddx_low = 0, ddx_high = 0;  // within()'s limits
     bool valid = false;
-  } reference_memo_;
-  // Memo of viable_jerk_interval(state.dx, state.ddx, bounds).
-  struct ViableMemo {
-    double dx = 0, ddx = 0;
-    Bounds bounds;
-    JerkInterval interval;
+  } bounds_memo_;
+  // viable_acceleration of the reference's ddr and of the state's ddx, keyed on that ddx.
+  struct AccelerationMemo {
+    ViableAcceleration part;
+    bool zero_within = false;  // jerk 0 within part.jerk (kept for the reference only)
     bool valid = false;
-  } viable_memo_;
+  } reference_acceleration_, state_acceleration_;
   // The last sample's decision when it was the full-bound jerk toward the braking surface from
   // the side hint: everything it took that does not depend on the positions x and r.
   struct Cruise {
-    double dx = 0, ddx = 0, dr = 0, ddr = 0;  // key, with the bounds
-    Bounds bounds;
+    double dx = 0, ddx = 0, dr = 0, ddr = 0;  // key (with the bounds of bounds_memo_)
     double de = 0, dde = 0;
     double u0_de = 0, u0_dde = 0;    // dead-beat first jerk: gain * de, gain * dde
     FarTerms far;

@@ -7,6 +7,11 @@
 // symmetrically for R- with U+. The boundary is computed exactly in discrete time, so riding
 // it is bang (full jerk) then one partial jerk landing on v = R+, a = 0: no chattering.
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "filter/precision.hpp"
 #include "filter/types.hpp"
 
 namespace tss::filter {
@@ -21,5 +26,38 @@ struct JerkInterval {
 // then the acceleration bound is restored at full jerk; then the velocity bound, approached
 // without undershoot. Never returns an empty interval.
 JerkInterval viable_jerk_interval(double dx, double ddx, const Bounds& b, double T);
+
+// The same interval in two parts, for a caller that keeps the first one while ddx and the
+// bounds stay (at rest on a parabola, cruising, holding an acceleration bound): what does not
+// depend on dx, then the velocity terms. Bit for bit the interval above.
+struct ViableAcceleration {
+  double ddx = 0;
+  JerkInterval jerk;  // the jerk bound restricted by the acceleration bound
+  // The largest next accelerations toward each velocity bound (upward: toward R+, downward:
+  // toward R-, sign flipped) and, when positive, the room braking from them needs.
+  double reach_up = 0, reach_down = 0;
+  double room_up = 0, room_down = 0;
+};
+ViableAcceleration viable_acceleration(double ddx, const Bounds& b, double T);
+JerkInterval viable_jerk_interval(double dx, const ViableAcceleration& part, const Bounds& b, double T);
+
+// Whether braking onto a velocity bound is out of reach: c = bound - v - T a / 2 (mirrored for
+// the lower bound) is beyond the rounding of v (velocity_scale) and positive, and no smaller
+// than the braking room of the largest reachable next acceleration (none when reach <= 0).
+inline bool bound_out_of_reach(double c, double velocity_scale, double reach, double room) {
+  return !(std::abs(c) <= precision::snap_ulps * std::numeric_limits<double>::epsilon() * velocity_scale) &&
+         !(c < 0) && (reach <= 0 || c >= room);
+}
+
+// Whether neither velocity bound can be reached from dx, as viable_jerk_interval tests it: then
+// its interval is part.jerk. Inline: the test is most of what resting on a parabola costs.
+inline bool velocity_bounds_out_of_reach(double dx, const ViableAcceleration& part, const Bounds& b, double T) {
+  const double a = part.ddx;
+  return dx <= b.dx_max && -dx <= -b.dx_min &&
+         bound_out_of_reach(b.dx_max - dx - T * a / 2, std::max({1.0, std::abs(dx), std::abs(b.dx_max)}),
+                            part.reach_up, part.room_up) &&
+         bound_out_of_reach(-b.dx_min - -dx - T * -a / 2, std::max({1.0, std::abs(-dx), std::abs(-b.dx_min)}),
+                            part.reach_down, part.room_down);
+}
 
 }  // namespace tss::filter
