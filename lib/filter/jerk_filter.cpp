@@ -186,7 +186,11 @@ Stop JerkFilter::cached_stop(double de, double dde, const StopLimits& limits) {
   const bool same = q.valid && q.de == de && q.dde == dde && q.limits.jerk_up == limits.jerk_up &&
                     q.limits.jerk_down == limits.jerk_down && q.limits.room_up == limits.room_up &&
                     q.limits.room_down == limits.room_down;
-  if (!same) q = {de, dde, limits, fastest_stop(de, dde, limits, T_), true};
+  if (!same) {
+    const Stop stop = fast_ ? fastest_stop(de, dde, limits.room_up, limits.room_down, bounds_memo_.stop)
+                            : fastest_stop(de, dde, limits, T_);
+    q = {de, dde, limits, stop, true};
+  }
   return q.stop;
 }
 
@@ -424,7 +428,8 @@ void JerkFilter::use_bounds(const Bounds& b) {
   // within()'s limits, computed as within() computes them.
   const auto low = [](double bound) { return bound - precision::bound_slack_relative * std::max(1.0, std::abs(bound)); };
   const auto high = [](double bound) { return bound + precision::bound_slack_relative * std::max(1.0, std::abs(bound)); };
-  bounds_memo_ = {b, bounds_terms(b), low(b.dx_min), high(b.dx_max), low(b.ddx_min), high(b.ddx_max), true};
+  bounds_memo_ = {b, bounds_terms(b), StopConstants(b.dddx_max, -b.dddx_min, T_), low(b.dx_min), high(b.dx_max),
+                  low(b.ddx_min), high(b.ddx_max), true};
   reference_acceleration_.valid = false;
   state_acceleration_.valid = false;
   cruise_.valid = false;

@@ -146,6 +146,7 @@ class JerkFilter final : public TrajectoryFilter {
   struct BoundsMemo {
     Bounds bounds;
     BoundsTerms terms;
+    StopConstants stop;  // of the stop limits' jerks, for cached_stop
     double dx_low = 0, dx_high = 0, ddx_low = 0, ddx_high = 0;  // within()'s limits
     bool valid = false;
   } bounds_memo_;

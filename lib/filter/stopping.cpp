@@ -39,25 +39,42 @@ Motion hold_jerk(const Motion& m, double u, double n, double T) {
 }
 
 // Displacement of the final arc that starts at acceleration -s ju T (on the arc: m = floor(s)
-// samples of +ju, then one sample of jerk beta ju, beta = s - m, that lands on (0, 0)).
-double final_arc(double s, double ju, double T) {
+// samples of +ju, then one sample of jerk beta ju, beta = s - m, that lands on (0, 0));
+// arc_scale_T = ju T^3.
+double final_arc(double s, double arc_scale_T) {
   const double m = exact_floor(s);
   const double beta = s - m;
-  return ju * T * T * T * (m * m * m * kSixth + beta * (m * m / 2 + m / 2 + kSixth));
+  return arc_scale_T * (m * m * m * kSixth + beta * (m * m / 2 + m / 2 + kSixth));
+}
+
+// braking_acceleration with J T^2 and its inverse given. m is the whole part of the root of
+// m (m + 1) / 2 = room; the guards below bring any estimate within one of it onto it. The
+// square root is taken of c / (J T^2) by a product (not on the path of the division): for a
+// room below 2^40 both that estimate and the one from the quotient are within 1e-3 of the root,
+// so each is within one of m, and the guarded m (and every result) is the same.
+double braking_acceleration(double c, double J, double T, double J_T2, double inv_J_T2) {
+  const double room = c / J_T2;
+  const double estimate = c * inv_J_T2;
+  double m = exact_floor((std::sqrt(1 + 8 * (estimate < 0x1p40 ? estimate : room)) - 1) / 2);
+  // Guard the floor against rounding of the square root (at most one step either way).
+  if ((m + 1) * (m + 2) / 2 <= room) m += 1;
+  if (m > 0 && m * (m + 1) / 2 > room) m -= 1;
+  const double beta = std::clamp((room - m * (m + 1) / 2) / (m + 1), 0.0, 1.0);
+  return (m + beta) * J * T;
 }
 
 // Fastest stop of a positive motion from (v, a): braking at -jd, acceleration floor -room.
-Stop stop_positive(double v, double a, double jd, double ju, double room, double T) {
+Stop stop_positive(double v, double a, double room, const StopConstants::Direction& k) {
+  const double jd = k.jd, T = k.T;
   const double floor_a = -std::max(room, -a);  // a state beyond the floor holds where it is
-  const double arc_scale = ju * T * T;
-  const double inverse = 1 / (jd * ju * T);
-  const double inv_jd_T = ju * inverse, inv_ju_T = jd * inverse, inv_T = jd * ju * inverse;
+  const double arc_scale = k.arc_scale;
+  const double inv_jd_T = k.inv_jd_T, inv_ju_T = k.inv_ju_T, inv_T = k.inv_T;
   // Whether the sample from state i (i samples of -jd from (v, a)) is itself a -jd sample:
   // the next acceleration stays above the floor and the next state above the final arc.
   const auto full_brake = [&](double i) {
     const double a_i = a - i * jd * T;
     const double c_i = v + i * T * a - i * i * jd * T * T / 2 + T * a_i / 2;
-    const double a_next = a_i - jd * T;
+    const double a_next = a_i - k.jd_T;
     if (a_next < floor_a) return false;
     const double s_next = -a_next * inv_ju_T;
     return s_next <= 0 || unit_braking_room(s_next) * arc_scale <= c_i;
@@ -68,11 +85,10 @@ Stop stop_positive(double v, double a, double jd, double ju, double room, double
   // false), and the estimate is within a few samples.
   double n1 = 0;
   if (full_brake(0)) {
-    const double peak = std::max(floor_a, -std::sqrt(std::max(0.0, (v + a * a * (T / 2) * inv_jd_T) *
-                                                                 (2 * jd * ju / (jd + ju)))));
+    const double peak = std::max(floor_a, -std::sqrt(std::max(0.0, (v + a * a * k.half_T * inv_jd_T) * k.peak_gain)));
     n1 = std::max(1.0, exact_floor((a - peak) * inv_jd_T));
-    for (int k = 0; k < precision::max_sample_corrections && full_brake(n1); ++k) n1 += 1;
-    for (int k = 0; k < precision::max_sample_corrections && n1 > 1 && !full_brake(n1 - 1); ++k) n1 -= 1;
+    for (int j = 0; j < precision::max_sample_corrections && full_brake(n1); ++j) n1 += 1;
+    for (int j = 0; j < precision::max_sample_corrections && n1 > 1 && !full_brake(n1 - 1); ++j) n1 -= 1;
   }
   Motion s = hold_jerk({0, v, a}, -jd, n1, T);
 
@@ -90,37 +106,55 @@ Stop stop_positive(double v, double a, double jd, double ju, double room, double
     s = hold_jerk(s, 0, n2, T);
     c = s.v + T * s.a / 2;
   }
-  const double arc_a = std::max(floor_a, -braking_acceleration(std::max(0.0, c), ju, T));
+  const double arc_a = std::max(floor_a, -braking_acceleration(std::max(0.0, c), k.ju, T, arc_scale, k.inv_arc_scale));
   const double arc_jerk = (arc_a - s.a) * inv_T;
   s = hold_jerk(s, arc_jerk, 1, T);
   const double first = n1 > 0 ? -jd : (n2 >= 0 ? (floor_a - a) * inv_T : arc_jerk);
-  return {s.e + final_arc(-arc_a * inv_ju_T, ju, T), first, n1 + n2 + 2 - arc_a * inv_ju_T};
+  return {s.e + final_arc(-arc_a * inv_ju_T, k.arc_scale_T), first, n1 + n2 + 2 - arc_a * inv_ju_T};
+}
+
+StopConstants::Direction direction(double jd, double ju, double T) {
+  StopConstants::Direction k;
+  k.jd = jd;
+  k.ju = ju;
+  k.T = T;
+  k.jd_T = jd * T;
+  k.half_T = T / 2;
+  k.arc_scale = ju * T * T;
+  k.arc_scale_T = k.arc_scale * T;
+  k.inv_arc_scale = 1 / k.arc_scale;
+  const double inverse = 1 / (jd * ju * T);
+  k.inv_jd_T = ju * inverse;
+  k.inv_ju_T = jd * inverse;
+  k.inv_T = jd * ju * inverse;
+  k.peak_gain = 2 * jd * ju / (jd + ju);
+  return k;
 }
 
 }  // namespace
 
 double braking_room(double w, double J, double T) { return J * T * T * unit_braking_room(w / (J * T)); }
 
-double braking_acceleration(double c, double J, double T) {
-  const double room = c / (J * T * T);
-  double m = exact_floor((std::sqrt(1 + 8 * room) - 1) / 2);
-  // Guard the floor against rounding of the square root (at most one step either way).
-  if ((m + 1) * (m + 2) / 2 <= room) m += 1;
-  if (m > 0 && m * (m + 1) / 2 > room) m -= 1;
-  const double beta = std::clamp((room - m * (m + 1) / 2) / (m + 1), 0.0, 1.0);
-  return (m + beta) * J * T;
+double braking_acceleration(double c, double J, double T) { return braking_acceleration(c, J, T, J * T * T, 1 / (J * T * T)); }
+
+StopConstants::StopConstants(double jerk_up, double jerk_down, double T)
+    : positive(direction(jerk_down, jerk_up, T)), negative(direction(jerk_up, jerk_down, T)) {}
+
+Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& k) {
+  // Positive motion: (de, dde) on or above the pair of final arcs through the origin (the
+  // +ju arc for dde <= 0, the mirrored -jd arc for dde > 0). jerk_up T is negative.jd_T,
+  // jerk_up T^2 positive.arc_scale, and the other way round for jerk_down.
+  const double T = k.positive.T;
+  const double c = de + T * dde / 2;
+  const bool positive = dde <= 0 ? c >= k.positive.arc_scale * unit_braking_room(-dde / k.negative.jd_T - 1)
+                                 : -c < k.negative.arc_scale * unit_braking_room(dde / k.positive.jd_T - 1);
+  if (positive) return stop_positive(de, dde, room_down, k.positive);
+  const Stop mirrored = stop_positive(-de, -dde, room_up, k.negative);
+  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples};
 }
 
 Stop fastest_stop(double de, double dde, const StopLimits& limits, double T) {
-  // Positive motion: (de, dde) on or above the pair of final arcs through the origin (the
-  // +ju arc for dde <= 0, the mirrored -jd arc for dde > 0).
-  const double c = de + T * dde / 2;
-  const bool positive =
-      dde <= 0 ? c >= limits.jerk_up * T * T * unit_braking_room(-dde / (limits.jerk_up * T) - 1)
-               : -c < limits.jerk_down * T * T * unit_braking_room(dde / (limits.jerk_down * T) - 1);
-  if (positive) return stop_positive(de, dde, limits.jerk_down, limits.jerk_up, limits.room_down, T);
-  const Stop mirrored = stop_positive(-de, -dde, limits.jerk_up, limits.jerk_down, limits.room_up, T);
-  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples};
+  return fastest_stop(de, dde, limits.room_up, limits.room_down, StopConstants(limits.jerk_up, limits.jerk_down, T));
 }
 
 }  // namespace tss::filter

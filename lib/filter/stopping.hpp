@@ -33,6 +33,30 @@ struct Stop {
 // The fastest stop from (de, dde), sample time T > 0.
 Stop fastest_stop(double de, double dde, const StopLimits& limits, double T);
 
+// What fastest_stop derives from the jerk bounds and T alone (divisions among them), for a
+// caller whose jerk bounds hold over many samples: the filter keeps one per bounds. Each value
+// is computed as fastest_stop computes it, so the stop below is the one above bit for bit.
+struct StopConstants {
+  StopConstants() = default;
+  StopConstants(double jerk_up, double jerk_down, double T);
+  // One direction of motion: braking at -jd, the final arc at +ju (the negative motion is the
+  // mirror image, jd and ju swapped).
+  struct Direction {
+    double jd = 0, ju = 0, T = 0;
+    double jd_T = 0;                               // jd T
+    double half_T = 0;                             // T / 2
+    double arc_scale = 0, arc_scale_T = 0;         // ju T^2, ju T^3
+    double inv_arc_scale = 0;                      // 1 / (ju T^2)
+    double inv_jd_T = 0, inv_ju_T = 0, inv_T = 0;  // ju, jd and jd ju times 1 / (jd ju T)
+    double peak_gain = 0;                          // 2 jd ju / (jd + ju)
+  };
+  Direction positive, negative;
+};
+
+// fastest_stop(de, dde, {jerk_up, jerk_down, room_up, room_down}, T) with the constants of
+// (jerk_up, jerk_down, T).
+Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& constants);
+
 // The discrete braking arc at rate J > 0 and sample time T: from a velocity v above a bound
 // (v > 0 relative to it), acceleration a and c = v + T a / 2 >= 0 (the next velocity if the next
 // acceleration were 0), the most negative next acceleration -braking_acceleration(c) from
