@@ -187,8 +187,19 @@ Stop JerkFilter::cached_stop(double de, double dde, const StopLimits& limits) {
                     q.limits.jerk_down == limits.jerk_down && q.limits.room_up == limits.room_up &&
                     q.limits.room_down == limits.room_down;
   if (!same) {
-    const Stop stop = fast_ ? fastest_stop(de, dde, limits.room_up, limits.room_down, bounds_memo_.stop)
-                            : fastest_stop(de, dde, limits, T_);
+    Stop stop;
+    if (fast_) {
+      // Made at the first stop under these bounds: bounds that change every sample (the TSS's)
+      // would pay for it without a use.
+      BoundsMemo& m = bounds_memo_;
+      if (!m.stop_valid) {
+        m.stop = StopConstants(m.bounds.dddx_max, -m.bounds.dddx_min, T_);
+        m.stop_valid = true;
+      }
+      stop = fastest_stop(de, dde, limits.room_up, limits.room_down, m.stop);
+    } else {
+      stop = fastest_stop(de, dde, limits, T_);
+    }
     q = {de, dde, limits, stop, true};
   }
   return q.stop;
@@ -292,14 +303,9 @@ JerkInterval JerkFilter::viable_state_interval(const Bounds& b) {
   return viable_jerk_interval(state_.dx, m.part, b, T_);
 }
 
-bool JerkFilter::zero_jerk_viable(const Reference& reference, const Bounds& b) {
-  AccelerationMemo& m = reference_acceleration_;
-  if (!(m.valid && same(m.part.ddx, reference.ddr))) {
-    const ViableAcceleration part = viable_acceleration(reference.ddr, b, T_);
-    m = {part, within_interval(0.0, part.jerk), true};
-  }
-  if (velocity_bounds_out_of_reach(reference.dr, m.part, b, T_)) return m.zero_within;
-  return within_interval(0.0, viable_jerk_interval(reference.dr, m.part, b, T_));
+void JerkFilter::use_reference_acceleration(double ddr, const Bounds& b) {
+  const ViableAcceleration part = viable_acceleration(ddr, b, T_);
+  reference_acceleration_ = {part, within_interval(0.0, part.jerk), true};
 }
 
 bool JerkFilter::dead_beat_first_jerk_out(double e, double de, double dde, const BoundsTerms& t) const {
@@ -401,12 +407,12 @@ double JerkFilter::decide_fast(const Reference& reference, const Bounds& b, bool
   return jerk;
 }
 
-// Exactly what decide_full() does on these inputs when the key matches: the reference's
+// With a valid cruise_: exactly what decide_full() does on these inputs when the key matches: the reference's
 // feasibility, the viable interval (so the jerk), the stop limits and the next state's stop
 // depend only on the key; what depends on x and r is evaluated as decide_full() evaluates it.
 bool JerkFilter::cruise(const Reference& reference, double& jerk) {
   const Cruise& c = cruise_;
-  if (!(c.valid && same(c.dx, state_.dx) && same(c.ddx, state_.ddx) && same(c.dr, reference.dr) &&
+  if (!(same(c.dx, state_.dx) && same(c.ddx, state_.ddx) && same(c.dr, reference.dr) &&
         same(c.ddr, reference.ddr))) {
     return false;
   }
@@ -428,18 +434,26 @@ void JerkFilter::use_bounds(const Bounds& b) {
   // within()'s limits, computed as within() computes them.
   const auto low = [](double bound) { return bound - precision::bound_slack_relative * std::max(1.0, std::abs(bound)); };
   const auto high = [](double bound) { return bound + precision::bound_slack_relative * std::max(1.0, std::abs(bound)); };
-  bounds_memo_ = {b, bounds_terms(b), StopConstants(b.dddx_max, -b.dddx_min, T_), low(b.dx_min), high(b.dx_max),
-                  low(b.ddx_min), high(b.ddx_max), true};
+  bounds_memo_ = {b, bounds_terms(b), {}, false, low(b.dx_min), high(b.dx_max), low(b.ddx_min), high(b.ddx_max), true};
   reference_acceleration_.valid = false;
   state_acceleration_.valid = false;
   cruise_.valid = false;
+}
+
+// Inline in step(): most of what resting on a parabola costs.
+inline bool JerkFilter::zero_jerk_viable(const Reference& reference, const Bounds& b) {
+  if (reference.ddr == 0) return true;  // a step or a ramp within the bounds stays viable
+  const AccelerationMemo& m = reference_acceleration_;
+  if (!(m.valid && same(m.part.ddx, reference.ddr))) use_reference_acceleration(reference.ddr, b);
+  if (velocity_bounds_out_of_reach(reference.dr, m.part, b, T_)) return m.zero_within;
+  return within_interval(0.0, viable_jerk_interval(reference.dr, m.part, b, T_));
 }
 
 Sample JerkFilter::step(const Reference& reference, const Bounds& b) {
   double jerk = 0;
   if (fast_) {
     if (!(bounds_memo_.valid && same(bounds_memo_.bounds, b))) use_bounds(b);
-    if (cruise(reference, jerk)) {
+    if (cruise_.valid && cruise(reference, jerk)) {
       // The jerk was zeroed (or not) when the cruise was recorded: the same test on the same
       // jerk and bounds.
       ++cruise_samples_;
@@ -454,7 +468,7 @@ Sample JerkFilter::step(const Reference& reference, const Bounds& b) {
                           reference.ddr <= m.ddx_high;
     if (feasible &&
         on_reference(state_.x - reference.r, state_.dx - reference.dr, state_.ddx - reference.ddr, reference, T_) &&
-        (reference.ddr == 0 || zero_jerk_viable(reference, b))) {
+        zero_jerk_viable(reference, b)) {
       state_ = {reference.r, reference.dr, reference.ddr};
       const Sample out{state_, 0.0};
       state_ = integrate_one(state_, 0.0);

@@ -130,9 +130,10 @@ class JerkFilter final : public TrajectoryFilter {
   // Decision::fast: the bounds memo made for these bounds (the memos keyed on them cleared).
   void use_bounds(const Bounds& bounds);
   JerkInterval viable_state_interval(const Bounds& bounds);
-  // within_interval(0, viable_jerk_interval(dr, ddr)) for ddr != 0: jerk 0 keeps the reference
-  // viable (a step or a ramp within the bounds stays viable).
+  // within_interval(0, viable_jerk_interval(dr, ddr)) or ddr == 0: jerk 0 keeps the reference
+  // viable.
   bool zero_jerk_viable(const Reference& reference, const Bounds& bounds);
+  void use_reference_acceleration(double ddr, const Bounds& bounds);
 
   bool fast_ = true;
   long cruise_samples_ = 0;
@@ -147,6 +148,7 @@ class JerkFilter final : public TrajectoryFilter {
     Bounds bounds;
     BoundsTerms terms;
     StopConstants stop;  // of the stop limits' jerks, for cached_stop
+    bool stop_valid = false;
     double dx_low = 0, dx_high = 0, ddx_low = 0, ddx_high = 0;  // within()'s limits
     bool valid = false;
   } bounds_memo_;
