@@ -27,21 +27,27 @@ bool same(const State& a, const State& b) { return same(a.x, b.x) && same(a.dx, 
 
 struct Totals {
   long samples = 0, differing = 0, cruise = 0;
+  long parabola_rest = 0;  // samples on a parabola (ddr != 0) with jerk 0
+  long jittered = 0;       // samples whose bounds differ from the last sample's
 };
 
 // One transient of len samples from a drawn case; at random samples the bounds are redrawn or
-// scaled (tightened below the state too), the reference is redrawn, pushed beyond a velocity
-// bound, or re-evaluated from its parabola instead of advanced (not the predicted bits).
+// scaled (tightened below the state too), or jittered every sample for a while (as the TSS's
+// bounds move), the reference is redrawn, pushed beyond a velocity bound, turned into a
+// parabola heading for a velocity bound (jerk 0 stops being viable on it), or re-evaluated from
+// its parabola instead of advanced (not the predicted bits).
 void run_transient(testing::CaseGenerator& g, double T, int len, Totals& totals) {
   const testing::Case c = g.draw(20);
   JerkFilter fast(T, c.start, JerkFilter::Decision::fast);
   JerkFilter full(T, c.start, JerkFilter::Decision::full);
   Reference ref = c.reference;
   Bounds b = c.bounds;
+  int jitter = 0;  // samples of jittered bounds left
   for (int k = 0; k < len; ++k) {
     const Sample a = fast.step(ref, b);
     const Sample f = full.step(ref, b);
     ++totals.samples;
+    if (ref.ddr != 0 && a.jerk == 0 && same(a.state, State{ref.r, ref.dr, ref.ddr})) ++totals.parabola_rest;
     if (!same(a.state, f.state) || !same(a.jerk, f.jerk) || !same(fast.state(), full.state())) {
       if (++totals.differing <= 5) {
         std::printf("differ at sample %d: jerk %.17g vs %.17g, state (%.17g %.17g %.17g) vs (%.17g %.17g %.17g)\n",
@@ -68,6 +74,20 @@ void run_transient(testing::CaseGenerator& g, double T, int len, Totals& totals)
       const State s{ref.r + g.uniform(-1, 1), 0, 0};
       fast.reset(s);
       full.reset(s);
+    } else if (u < 0.0085) {
+      // A parabola from within the velocity bounds toward one of them.
+      const bool up = k % 2 == 0;
+      ref = {ref.r, g.uniform(0.5, 0.95) * (up ? b.dx_max : b.dx_min), g.uniform(0.1, 0.5) * (up ? b.ddx_max : b.ddx_min)};
+    } else if (u < 0.0095) {
+      jitter = static_cast<int>(g.uniform(20, 400));
+    }
+    if (jitter > 0) {
+      --jitter;
+      ++totals.jittered;
+      const double s = 1 + g.uniform(-1e-3, 1e-3);
+      b.dx_max *= s;
+      b.ddx_min *= s;
+      b.dddx_max *= 2 - s;
     }
     if (u > 0.5 && u < 0.6) {
       ref = {ref.r + T * ref.dr + ref.ddr / 2 * T * T, ref.dr + ref.ddr * T, ref.ddr};
@@ -87,11 +107,14 @@ TEST(FilterFastPath, EqualsTheFullDecisionBitForBitOnRandomTransients) {
     run_transient(generator, T, static_cast<int>(generator.uniform(200, 3000)), totals);
     ++transients;
   }
-  std::printf("%d transients, %ld samples, %ld by the cruise path, %ld differing\n", transients, totals.samples,
-              totals.cruise, totals.differing);
+  std::printf("%d transients, %ld samples, %ld by the cruise path, %ld resting on a parabola, %ld with jittered "
+              "bounds, %ld differing\n",
+              transients, totals.samples, totals.cruise, totals.parabola_rest, totals.jittered, totals.differing);
   EXPECT_EQ(totals.differing, 0);
   EXPECT_GE(totals.samples, 100000);
   EXPECT_GT(totals.cruise, totals.samples / 20) << "the fast path should be exercised";
+  EXPECT_GT(totals.parabola_rest, totals.samples / 100) << "resting on parabolas should be exercised";
+  EXPECT_GT(totals.jittered, totals.samples / 20) << "bounds that change every sample should be exercised";
 }
 
 // A long cruise at a velocity bound (a ramp faster than R+) and a long rest on a ramp: the
