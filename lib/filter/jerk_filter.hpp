@@ -23,19 +23,22 @@
 //
 // Fast path (Decision::fast, the default): the same decision, bit for bit, without re-deriving
 // what cannot have changed. Every shortcut is either a memo keyed bit for bit on all the
-// inputs of a pure computation (the reference's feasibility, the viable interval of the state,
-// the whole cruise decision below), or a test proven to give the answer of the computation it
+// inputs of a pure computation, or a test proven to give the answer of the computation it
 // skips (a three- or four-sample landing is refused as soon as the first jerk it would need is
 // out of bounds, or when the error is provably too far from the reference for any landing in
-// four samples within the jerk bound). Cruising (a sample off the braking surface that took the
-// full-bound jerk toward it, and a next sample with the same velocity, acceleration,
-// reference slope and curvature and bounds: at a velocity bound, at a jerk or acceleration
-// bound with the state unchanged, toward a far reference) re-checks only what depends on the
-// position; so does resting on the reference (the on-reference test, with the feasibility and
-// zero-jerk viability of the same reference slope, curvature and bounds remembered). Riding
-// the braking surface is not shortcut: whether the state is still on it to the tolerance needs
-// the stop's offset, whose rounding cannot be predicted. Decision::full runs the whole
-// decision every sample (for tests).
+// four samples within the jerk bound; the velocity bounds are out of reach, so the viable
+// interval is the acceleration part's). The bounds are compared with the last sample's once
+// per step; what depends on them alone (the jerk limits, the far test's threshold, the stop's
+// constants) is kept until they change, and the memos made under them are cleared then. The
+// viable interval is kept in two parts: what depends on the acceleration (of the state, of the
+// reference) and the velocity terms. Cruising (a sample off the braking surface that took the
+// full-bound jerk toward it, and a next sample with the same velocity, acceleration, reference
+// slope and curvature and bounds: at a velocity bound, at a jerk or acceleration bound with the
+// state unchanged, toward a far reference) re-checks only what depends on the position; resting
+// on the reference checks its feasibility against the kept limits, the on-reference test, and on
+// a parabola whether its velocity bounds are out of reach. Riding the braking surface is not
+// shortcut: whether the state is still on it to the tolerance needs the stop's offset, whose
+// rounding cannot be predicted. Decision::full runs the whole decision every sample (for tests).
 
 #include <array>
 
