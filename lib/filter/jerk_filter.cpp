@@ -50,9 +50,10 @@ bool reference_feasible(const Reference& reference, const Bounds& b) {
 }
 
 // Whether the error state is at the rounding floor of the position (see precision.hpp).
+// (Nested std::max here and below: the list form is a loop, on the resting path.)
 bool on_reference(double e, double de, double dde, const Reference& ref, double T) {
-  const double tolerance = precision::snap_ulps * std::numeric_limits<double>::epsilon() *
-                           std::max({1.0, std::abs(ref.r), std::abs(ref.dr) * T, std::abs(ref.ddr) * T * T});
+  const double scale = std::max(std::max(std::max(1.0, std::abs(ref.r)), std::abs(ref.dr) * T), std::abs(ref.ddr) * T * T);
+  const double tolerance = precision::snap_ulps * std::numeric_limits<double>::epsilon() * scale;
   return std::abs(e) <= tolerance && std::abs(de) * T <= tolerance && std::abs(dde) * T * T <= tolerance;
 }
 
@@ -215,7 +216,7 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
                           std::max(reference.ddr - b.ddx_min, room_floor)};
   const JerkInterval allowed = fast_ ? viable_state_interval(b) : viable_jerk_interval(state_.dx, state_.ddx, b, T);
   const double sigma_tolerance = precision::snap_ulps * std::numeric_limits<double>::epsilon() *
-                                 std::max({1.0, std::abs(reference.r), std::abs(state_.x)});
+                                 std::max(std::max(1.0, std::abs(reference.r)), std::abs(state_.x));
   const auto sigma_next = [&](double u) {
     const double e1 = e + T * (de + T * (dde / 2 + T * u / 6));
     const double de1 = de + T * (dde + T * u / 2);
@@ -423,7 +424,7 @@ bool JerkFilter::cruise(const Reference& reference, double& jerk) {
   if (u0 >= t.jerk_low && u0 <= t.jerk_high) return false;
   if (!too_far_to_land(e, state_.x, reference.r, c.far, t)) return false;
   const double sigma_tolerance = precision::snap_ulps * std::numeric_limits<double>::epsilon() *
-                                 std::max({1.0, std::abs(reference.r), std::abs(state_.x)});
+                                 std::max(std::max(1.0, std::abs(reference.r)), std::abs(state_.x));
   const double f = e + c.e1_part + c.offset;
   if (c.below ? !(f < -sigma_tolerance) : !(f > sigma_tolerance)) return false;
   jerk = c.jerk;
@@ -432,8 +433,9 @@ bool JerkFilter::cruise(const Reference& reference, double& jerk) {
 
 void JerkFilter::use_bounds(const Bounds& b) {
   // within()'s limits, computed as within() computes them.
-  const auto low = [](double bound) { return bound - precision::bound_slack_relative * std::max(1.0, std::abs(bound)); };
-  const auto high = [](double bound) { return bound + precision::bound_slack_relative * std::max(1.0, std::abs(bound)); };
+  const auto slack = [](double bound) { return precision::bound_slack_relative * std::max(1.0, std::abs(bound)); };
+  const auto low = [&](double bound) { return bound - slack(bound); };
+  const auto high = [&](double bound) { return bound + slack(bound); };
   bounds_memo_ = {b, bounds_terms(b), {}, false, low(b.dx_min), high(b.dx_max), low(b.ddx_min), high(b.ddx_max), true};
   reference_acceleration_.valid = false;
   state_acceleration_.valid = false;
@@ -450,10 +452,11 @@ inline bool JerkFilter::zero_jerk_viable(const Reference& reference, const Bound
 }
 
 Sample JerkFilter::step(const Reference& reference, const Bounds& b) {
-  double jerk = 0;
-  if (fast_) {
-    if (!(bounds_memo_.valid && same(bounds_memo_.bounds, b))) use_bounds(b);
-    if (cruise_.valid && cruise(reference, jerk)) {
+  if (!fast_) return finish(decide_full(reference, b), b);
+  if (!(bounds_memo_.valid && same(bounds_memo_.bounds, b))) use_bounds(b);
+  if (cruise_.valid) {
+    double jerk = 0;
+    if (cruise(reference, jerk)) {
       // The jerk was zeroed (or not) when the cruise was recorded: the same test on the same
       // jerk and bounds.
       ++cruise_samples_;
@@ -462,22 +465,27 @@ Sample JerkFilter::step(const Reference& reference, const Bounds& b) {
       return out;
     }
     cruise_.valid = false;
-    // decide_full()'s first branch: resting on the reference.
-    const BoundsMemo& m = bounds_memo_;
-    const bool feasible = reference.dr >= m.dx_low && reference.dr <= m.dx_high && reference.ddr >= m.ddx_low &&
-                          reference.ddr <= m.ddx_high;
-    if (feasible &&
-        on_reference(state_.x - reference.r, state_.dx - reference.dr, state_.ddx - reference.ddr, reference, T_) &&
-        zero_jerk_viable(reference, b)) {
-      state_ = {reference.r, reference.dr, reference.ddr};
-      const Sample out{state_, 0.0};
-      state_ = integrate_one(state_, 0.0);
-      return out;
-    }
-    jerk = decide_fast(reference, b, feasible);
-  } else {
-    jerk = decide_full(reference, b);
   }
+  // decide_full()'s first branch: resting on the reference.
+  const BoundsMemo& m = bounds_memo_;
+  const bool feasible = reference.dr >= m.dx_low && reference.dr <= m.dx_high && reference.ddr >= m.ddx_low &&
+                        reference.ddr <= m.ddx_high;
+  if (feasible &&
+      on_reference(state_.x - reference.r, state_.dx - reference.dr, state_.ddx - reference.ddr, reference, T_) &&
+      zero_jerk_viable(reference, b)) {
+    state_ = {reference.r, reference.dr, reference.ddr};
+    const Sample out{state_, 0.0};
+    state_ = integrate_one(state_, 0.0);
+    return out;
+  }
+  return decided_step(reference, b, feasible);
+}
+
+Sample JerkFilter::decided_step(const Reference& reference, const Bounds& b, bool feasible) {
+  return finish(decide_fast(reference, b, feasible), b);
+}
+
+Sample JerkFilter::finish(double jerk, const Bounds& b) {
   if (std::abs(jerk) < precision::zero_jerk_relative * (b.dddx_max - b.dddx_min)) jerk = 0;
   if (cruise_.valid) cruise_.jerk = jerk;  // recorded by decide_fast(): keep it zeroed as output
   const Sample out{state_, jerk};

@@ -107,6 +107,11 @@ class JerkFilter final : public TrajectoryFilter {
   // Decision::fast, after the cruise and resting tests of step() failed: the rest of the same
   // decision (feasible: reference_feasible).
   double decide_fast(const Reference& reference, const Bounds& bounds, bool feasible);
+  // step() with decide_fast(); not inlined, so that the registers the decision needs are not
+  // saved on step()'s resting and cruising paths.
+  [[gnu::noinline]] Sample decided_step(const Reference& reference, const Bounds& bounds, bool feasible);
+  // The decided jerk, its rounding residue zeroed, applied.
+  Sample finish(double jerk, const Bounds& bounds);
   // Decision::fast only: the cruise decision again, or false (then decide_fast()).
   bool cruise(const Reference& reference, double& jerk);
   // The parts of too_far_to_land's test that do not depend on the positions x and r.

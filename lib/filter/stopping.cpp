@@ -135,7 +135,9 @@ StopConstants::Direction direction(double jd, double ju, double T) {
 
 double braking_room(double w, double J, double T) { return J * T * T * unit_braking_room(w / (J * T)); }
 
-double braking_acceleration(double c, double J, double T) { return braking_acceleration(c, J, T, J * T * T, 1 / (J * T * T)); }
+double braking_acceleration(double c, double J, double T) {
+  return braking_acceleration(c, J, T, J * T * T, 1 / (J * T * T));
+}
 
 StopConstants::StopConstants(double jerk_up, double jerk_down, double T)
     : positive(direction(jerk_down, jerk_up, T)), negative(direction(jerk_up, jerk_down, T)) {}

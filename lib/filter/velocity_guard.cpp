@@ -38,7 +38,7 @@ double discrete_acceleration_limit(double c, double J, double T, double velocity
 // (any reach: braking_room of an infinite reach is NaN, which no room c is at least).
 double upper_acceleration_limit(double v, double a, double r_max, double jd, double ju, double T,
                                 double reach, double room) {
-  const double scale = std::max({1.0, std::abs(v), std::abs(r_max)});
+  const double scale = std::max(std::max(1.0, std::abs(v)), std::abs(r_max));
   if (v <= r_max) return discrete_acceleration_limit(r_max - v - T * a / 2, jd, T, scale, reach, room);
   const double infinity = std::numeric_limits<double>::infinity();
   return -discrete_acceleration_limit(v - r_max + T * a / 2, ju, T, scale, infinity, std::nan(""));

@@ -54,9 +54,9 @@ inline bool bound_out_of_reach(double c, double velocity_scale, double reach, do
 inline bool velocity_bounds_out_of_reach(double dx, const ViableAcceleration& part, const Bounds& b, double T) {
   const double a = part.ddx;
   return dx <= b.dx_max && -dx <= -b.dx_min &&
-         bound_out_of_reach(b.dx_max - dx - T * a / 2, std::max({1.0, std::abs(dx), std::abs(b.dx_max)}),
+         bound_out_of_reach(b.dx_max - dx - T * a / 2, std::max(std::max(1.0, std::abs(dx)), std::abs(b.dx_max)),
                             part.reach_up, part.room_up) &&
-         bound_out_of_reach(-b.dx_min - -dx - T * -a / 2, std::max({1.0, std::abs(-dx), std::abs(-b.dx_min)}),
+         bound_out_of_reach(-b.dx_min - -dx - T * -a / 2, std::max(std::max(1.0, std::abs(-dx)), std::abs(-b.dx_min)),
                             part.reach_down, part.room_down);
 }
 
