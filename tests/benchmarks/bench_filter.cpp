@@ -4,6 +4,10 @@
 //  filter_step/NAME        tight loop, timer outside: the mean step over the test case.
 //                          proposed_full is the proposed filter deciding in full every sample
 //                          (JerkFilter::Decision::full), the cost without the fast path.
+//  filter_step_blocks/NAME a timer around each block of 64 steps (the loop of filter_step, with
+//                          the timer outside the steps): median, p99, p99.9 and mean of the
+//                          block's cost per step over whole passes of the test case; the timer's
+//                          own cost per step (timer_per_step_ns, a 64th of timer_ns) is included.
 //  filter_step_timed/NAME  a timer around each step: median, p99, p99.9 and mean per step over
 //                          whole passes of the test case, and the timer's own cost (timer_ns:
 //                          median of back-to-back reads), which every per-step figure includes.
@@ -107,6 +111,58 @@ void filter_step(benchmark::State& state, const char* name) {
   state.SetLabel("test case, " + std::to_string(in.references.size()) + " samples cycled");
 }
 
+// The timer's own cost in ticks: the median of back-to-back reads.
+double timer_ticks() {
+  std::vector<std::uint64_t> empty(100000);
+  for (auto& c : empty) {
+    const std::uint64_t t0 = ticks();
+    const std::uint64_t t1 = ticks();
+    c = t1 - t0;
+  }
+  std::nth_element(empty.begin(), empty.begin() + static_cast<long>(empty.size() / 2), empty.end());
+  return static_cast<double>(empty[empty.size() / 2]);
+}
+
+// Median, p99, p99.9 and mean of costs in ticks, each divided by per (steps per cost), in ns.
+void report_quantiles(benchmark::State& state, std::vector<std::uint64_t>& costs, double per) {
+  const double scale = 1 / (ticks_per_ns() * per);
+  const auto quantile = [&](double q) {
+    const auto at = costs.begin() + static_cast<long>(q * static_cast<double>(costs.size() - 1));
+    std::nth_element(costs.begin(), at, costs.end());
+    return static_cast<double>(*at) * scale;
+  };
+  double sum = 0;
+  for (const auto c : costs) sum += static_cast<double>(c);
+  state.counters["mean_ns"] = sum / static_cast<double>(costs.size()) * scale;
+  state.counters["p50_ns"] = quantile(0.5);
+  state.counters["p99_ns"] = quantile(0.99);
+  state.counters["p999_ns"] = quantile(0.999);
+}
+
+// Each iteration is one whole pass of the test case, a timer around every block of kBlock steps.
+void filter_step_blocks(benchmark::State& state, const char* name) {
+  constexpr std::size_t kBlock = 64;
+  const Inputs& in = test_case();
+  const std::size_t n = in.references.size() / kBlock * kBlock;
+  auto filter = make(name, in.scenario.header.sample_time, in.scenario.initial);
+  std::vector<std::uint64_t> costs;
+  costs.reserve(n / kBlock * 64);  // at most 64 passes (the benchmarks below run 40)
+  for (auto _ : state) {
+    filter->reset(in.scenario.initial);
+    for (std::size_t k = 0; k < n; k += kBlock) {
+      const std::uint64_t t0 = ticks();
+      for (std::size_t i = k; i < k + kBlock; ++i) {
+        benchmark::DoNotOptimize(filter->step(in.references[i], in.bounds[i]));
+      }
+      const std::uint64_t t1 = ticks();
+      if (costs.size() < costs.capacity()) costs.push_back(t1 - t0);
+    }
+  }
+  report_quantiles(state, costs, kBlock);
+  state.counters["timer_per_step_ns"] = timer_ticks() / ticks_per_ns() / kBlock;
+  state.SetLabel("per step in blocks of 64 incl. timer, " + std::to_string(costs.size()) + " blocks");
+}
+
 // Each iteration is one whole pass of the test case with a timer around every step.
 void filter_step_timed(benchmark::State& state, const char* name) {
   const Inputs& in = test_case();
@@ -123,26 +179,8 @@ void filter_step_timed(benchmark::State& state, const char* name) {
       if (costs.size() < costs.capacity()) costs.push_back(t1 - t0);
     }
   }
-  // The timer's own cost: back-to-back reads.
-  std::vector<std::uint64_t> empty(100000);
-  for (auto& c : empty) {
-    const std::uint64_t t0 = ticks();
-    const std::uint64_t t1 = ticks();
-    c = t1 - t0;
-  }
-  const double per_ns = ticks_per_ns();
-  const auto quantile = [&](std::vector<std::uint64_t>& v, double q) {
-    const auto at = v.begin() + static_cast<long>(q * static_cast<double>(v.size() - 1));
-    std::nth_element(v.begin(), at, v.end());
-    return static_cast<double>(*at) / per_ns;
-  };
-  double sum = 0;
-  for (const auto c : costs) sum += static_cast<double>(c);
-  state.counters["mean_ns"] = sum / static_cast<double>(costs.size()) / per_ns;
-  state.counters["p50_ns"] = quantile(costs, 0.5);
-  state.counters["p99_ns"] = quantile(costs, 0.99);
-  state.counters["p999_ns"] = quantile(costs, 0.999);
-  state.counters["timer_ns"] = quantile(empty, 0.5);
+  report_quantiles(state, costs, 1);
+  state.counters["timer_ns"] = timer_ticks() / ticks_per_ns();
   state.SetLabel("per step incl. timer, " + std::to_string(costs.size()) + " steps");
 }
 
@@ -199,6 +237,8 @@ void filter_cruising(benchmark::State& state) {
 BENCHMARK_CAPTURE(filter_step, proposed, "proposed");
 BENCHMARK_CAPTURE(filter_step, zm2002, "zm2002");
 BENCHMARK_CAPTURE(filter_step, proposed_full, "proposed_full");
+BENCHMARK_CAPTURE(filter_step_blocks, proposed, "proposed")->Iterations(40);
+BENCHMARK_CAPTURE(filter_step_blocks, zm2002, "zm2002")->Iterations(40);
 BENCHMARK_CAPTURE(filter_step_timed, proposed, "proposed")->Iterations(40);
 BENCHMARK_CAPTURE(filter_step_timed, zm2002, "zm2002")->Iterations(40);
 void resting_proposed(benchmark::State& state, double ddr) { filter_resting<JerkFilter>(state, ddr); }
