@@ -52,7 +52,8 @@ bool reference_feasible(const Reference& reference, const Bounds& b) {
 // Whether the error state is at the rounding floor of the position (see precision.hpp).
 // (Nested std::max here and below: the list form is a loop, on the resting path.)
 bool on_reference(double e, double de, double dde, const Reference& ref, double T) {
-  const double scale = std::max(std::max(std::max(1.0, std::abs(ref.r)), std::abs(ref.dr) * T), std::abs(ref.ddr) * T * T);
+  const double scale =
+      std::max(std::max(std::max(1.0, std::abs(ref.r)), std::abs(ref.dr) * T), std::abs(ref.ddr) * T * T);
   const double tolerance = precision::snap_ulps * std::numeric_limits<double>::epsilon() * scale;
   return std::abs(e) <= tolerance && std::abs(de) * T <= tolerance && std::abs(dde) * T * T <= tolerance;
 }
@@ -300,13 +301,32 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
 
 JerkInterval JerkFilter::viable_state_interval(const Bounds& b) {
   AccelerationMemo& m = state_acceleration_;
-  if (!(m.valid && same(m.part.ddx, state_.ddx))) m = {viable_acceleration(state_.ddx, b, T_), false, true};
+  if (!(m.valid && same(m.part.ddx, state_.ddx))) m = {viable_acceleration(state_.ddx, b, T_), false, 0, -1, true};
   return viable_jerk_interval(state_.dx, m.part, b, T_);
 }
 
 void JerkFilter::use_reference_acceleration(double ddr, const Bounds& b) {
   const ViableAcceleration part = viable_acceleration(ddr, b, T_);
-  reference_acceleration_ = {part, within_interval(0.0, part.jerk), true};
+  const double inf = std::numeric_limits<double>::infinity();
+  reference_acceleration_ = {part, within_interval(0.0, part.jerk), inf, -inf, true};
+}
+
+bool JerkFilter::zero_jerk_viable_tested(const Reference& reference, const Bounds& b) {
+  AccelerationMemo& m = reference_acceleration_;
+  const double dr = reference.dr;
+  if (!velocity_bounds_out_of_reach(dr, m.part, b, T_)) {
+    return within_interval(0.0, viable_jerk_interval(dr, m.part, b, T_));
+  }
+  // Where both velocity scales are constant (upper_bound_out_of_reach): [dr, dr], widened to
+  // where each side's test holds 64 samples of the parabola on (it moves by T ddr a sample).
+  const double region = std::min(std::max(1.0, std::abs(b.dx_max)), std::max(1.0, std::abs(b.dx_min)));
+  if (std::abs(dr) <= region) {
+    const double ahead = 64 * T_ * std::abs(reference.ddr);
+    const double high = dr + ahead, low = dr - ahead;
+    m.certain_high = std::abs(high) <= region && upper_bound_out_of_reach(high, m.part, b, T_) ? high : dr;
+    m.certain_low = std::abs(low) <= region && lower_bound_out_of_reach(low, m.part, b, T_) ? low : dr;
+  }
+  return m.zero_within;
 }
 
 bool JerkFilter::dead_beat_first_jerk_out(double e, double de, double dde, const BoundsTerms& t) const {
@@ -447,8 +467,9 @@ inline bool JerkFilter::zero_jerk_viable(const Reference& reference, const Bound
   if (reference.ddr == 0) return true;  // a step or a ramp within the bounds stays viable
   const AccelerationMemo& m = reference_acceleration_;
   if (!(m.valid && same(m.part.ddx, reference.ddr))) use_reference_acceleration(reference.ddr, b);
-  if (velocity_bounds_out_of_reach(reference.dr, m.part, b, T_)) return m.zero_within;
-  return within_interval(0.0, viable_jerk_interval(reference.dr, m.part, b, T_));
+  // Within the interval where both velocity bounds were found out of reach (zero_jerk_viable_tested).
+  if (reference.dr >= m.certain_low && reference.dr <= m.certain_high) return m.zero_within;
+  return zero_jerk_viable_tested(reference, b);
 }
 
 Sample JerkFilter::step(const Reference& reference, const Bounds& b) {

@@ -142,6 +142,8 @@ class JerkFilter final : public TrajectoryFilter {
   // viable.
   bool zero_jerk_viable(const Reference& reference, const Bounds& bounds);
   void use_reference_acceleration(double ddr, const Bounds& bounds);
+  // zero_jerk_viable for ddr != 0 tested in full, and the memo's interval of dr widened.
+  bool zero_jerk_viable_tested(const Reference& reference, const Bounds& bounds);
 
   bool fast_ = true;
   long cruise_samples_ = 0;
@@ -163,7 +165,10 @@ class JerkFilter final : public TrajectoryFilter {
   // viable_acceleration of the reference's ddr and of the state's ddx, keyed on that ddx.
   struct AccelerationMemo {
     ViableAcceleration part;
-    bool zero_within = false;  // jerk 0 within part.jerk (kept for the reference only)
+    // Kept for the reference only: jerk 0 within part.jerk, and an interval of dr on which both
+    // velocity bounds are proven out of reach (so the viable interval is part.jerk).
+    bool zero_within = false;
+    double certain_low = 0, certain_high = -1;
     bool valid = false;
   } reference_acceleration_, state_acceleration_;
   // The last sample's decision when it was the full-bound jerk toward the braking surface from

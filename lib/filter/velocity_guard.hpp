@@ -49,15 +49,25 @@ inline bool bound_out_of_reach(double c, double velocity_scale, double reach, do
          !(c < 0) && (reach <= 0 || c >= room);
 }
 
-// Whether neither velocity bound can be reached from dx, as viable_jerk_interval tests it: then
-// its interval is part.jerk. Inline: the test is most of what resting on a parabola costs.
+// Whether the upper (lower) velocity bound cannot be reached from dx, as viable_jerk_interval
+// tests it. While |dx| <= max(1, |bound|) the velocity scale is that constant and c is a rounded
+// difference, non-increasing (non-decreasing) in dx: a test true at some dx there is true at
+// every smaller (larger) dx there.
+inline bool upper_bound_out_of_reach(double dx, const ViableAcceleration& part, const Bounds& b, double T) {
+  return dx <= b.dx_max && bound_out_of_reach(b.dx_max - dx - T * part.ddx / 2,
+                                              std::max(std::max(1.0, std::abs(dx)), std::abs(b.dx_max)),
+                                              part.reach_up, part.room_up);
+}
+inline bool lower_bound_out_of_reach(double dx, const ViableAcceleration& part, const Bounds& b, double T) {
+  return -dx <= -b.dx_min && bound_out_of_reach(-b.dx_min - -dx - T * -part.ddx / 2,
+                                                std::max(std::max(1.0, std::abs(-dx)), std::abs(-b.dx_min)),
+                                                part.reach_down, part.room_down);
+}
+
+// Whether neither velocity bound can be reached from dx: then viable_jerk_interval's interval is
+// part.jerk.
 inline bool velocity_bounds_out_of_reach(double dx, const ViableAcceleration& part, const Bounds& b, double T) {
-  const double a = part.ddx;
-  return dx <= b.dx_max && -dx <= -b.dx_min &&
-         bound_out_of_reach(b.dx_max - dx - T * a / 2, std::max(std::max(1.0, std::abs(dx)), std::abs(b.dx_max)),
-                            part.reach_up, part.room_up) &&
-         bound_out_of_reach(-b.dx_min - -dx - T * -a / 2, std::max(std::max(1.0, std::abs(-dx)), std::abs(-b.dx_min)),
-                            part.reach_down, part.room_down);
+  return upper_bound_out_of_reach(dx, part, b, T) && lower_bound_out_of_reach(dx, part, b, T);
 }
 
 }  // namespace tss::filter

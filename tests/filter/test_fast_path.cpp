@@ -138,6 +138,33 @@ TEST(FilterFastPath, EqualsTheFullDecisionWhileCruisingAndResting) {
   EXPECT_GT(cruise, 20000);
 }
 
+// Resting on parabolas that head for a velocity bound, from on the reference: the sample where
+// jerk 0 stops being viable (the filter leaves the parabola to brake onto the bound) is the same.
+TEST(FilterFastPath, EqualsTheFullDecisionLeavingAParabolaForAVelocityBound) {
+  const Bounds b{-2, 1.5, -4, 5, -30, 25};
+  for (const double T : {0.001, 0.01}) {
+    for (const double ddr : {0.3, 0.05, -0.2, -1.1, 2.5}) {
+      Reference ref{1, 0.2, ddr};
+      JerkFilter fast(T, {ref.r, ref.dr, ref.ddr});
+      JerkFilter full(T, {ref.r, ref.dr, ref.ddr}, JerkFilter::Decision::full);
+      int resting = 0, left = -1;
+      for (int k = 0; k < static_cast<int>(30 / T); ++k) {
+        const Sample a = fast.step(ref, b);
+        const Sample f = full.step(ref, b);
+        ASSERT_TRUE(same(a.state, f.state) && same(a.jerk, f.jerk)) << "T " << T << " ddr " << ddr << " sample " << k;
+        if (a.jerk == 0 && same(a.state, State{ref.r, ref.dr, ref.ddr})) {
+          ++resting;
+        } else if (left < 0) {
+          left = k;
+        }
+        ref = advance(ref, T);
+      }
+      EXPECT_GT(resting, 10) << "T " << T << " ddr " << ddr;
+      EXPECT_GT(left, 0) << "the reference should leave the bounds";
+    }
+  }
+}
+
 // step() allocates nothing, on either decision, through transients, cruise, rest and resets.
 #ifndef TSS_NO_MALLOC_COUNT
 TEST(FilterFastPath, StepAllocatesNothing) {
