@@ -36,7 +36,8 @@
 // slope and curvature and bounds: at a velocity bound, at a jerk or acceleration bound with the
 // state unchanged, toward a far reference) re-checks only what depends on the position; resting
 // on the reference checks its feasibility against the kept limits, the on-reference test, and on
-// a parabola whether its velocity bounds are out of reach. Riding the braking surface is not
+// a parabola whether its slope is within an interval where the velocity bounds were proven out
+// of reach. Riding the braking surface is not
 // shortcut: whether the state is still on it to the tolerance needs the stop's offset, whose
 // rounding cannot be predicted. Decision::full runs the whole decision every sample (for tests).
 
