@@ -428,9 +428,10 @@ double JerkFilter::decide_fast(const Reference& reference, const Bounds& b, bool
   return jerk;
 }
 
-// With a valid cruise_: exactly what decide_full() does on these inputs when the key matches: the reference's
-// feasibility, the viable interval (so the jerk), the stop limits and the next state's stop
-// depend only on the key; what depends on x and r is evaluated as decide_full() evaluates it.
+// With a valid cruise_: exactly what decide_full() does on these inputs when the key matches
+// (the bounds are the same, or cruise_ would have been cleared): the reference's feasibility,
+// the viable interval (so the jerk), the stop limits and the next state's stop depend only on
+// the key; what depends on x and r is evaluated as decide_full() evaluates it.
 bool JerkFilter::cruise(const Reference& reference, double& jerk) {
   const Cruise& c = cruise_;
   if (!(same(c.dx, state_.dx) && same(c.ddx, state_.ddx) && same(c.dr, reference.dr) &&

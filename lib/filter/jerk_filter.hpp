@@ -37,9 +37,9 @@
 // state unchanged, toward a far reference) re-checks only what depends on the position; resting
 // on the reference checks its feasibility against the kept limits, the on-reference test, and on
 // a parabola whether its slope is within an interval where the velocity bounds were proven out
-// of reach. Riding the braking surface is not
-// shortcut: whether the state is still on it to the tolerance needs the stop's offset, whose
-// rounding cannot be predicted. Decision::full runs the whole decision every sample (for tests).
+// of reach. Riding the braking surface is not shortcut: whether the state is still on it to the
+// tolerance needs the stop's offset, whose rounding cannot be predicted. Decision::full runs the
+// whole decision every sample (for tests).
 
 #include <array>
 
@@ -136,7 +136,8 @@ class JerkFilter final : public TrajectoryFilter {
   bool too_far_to_land(double e, double x, double r, const FarTerms& terms, const BoundsTerms& bounds) const;
   // dead_beat(e, de, dde)[0] outside the jerk bounds: the first test of dead_beat_feasible.
   bool dead_beat_first_jerk_out(double e, double de, double dde, const BoundsTerms& bounds) const;
-  // Decision::fast: the bounds memo made for these bounds (the memos keyed on them cleared).
+  // Decision::fast: the bounds memo made for these bounds (the memos made under the last ones
+  // cleared).
   void use_bounds(const Bounds& bounds);
   JerkInterval viable_state_interval(const Bounds& bounds);
   // within_interval(0, viable_jerk_interval(dr, ddr)) or ddr == 0: jerk 0 keeps the reference
