@@ -190,18 +190,16 @@ Stop JerkFilter::cached_stop(double de, double dde, const StopLimits& limits) {
                     q.limits.room_down == limits.room_down;
   if (!same) {
     Stop stop;
-    if (fast_) {
-      // Made at the first stop under these bounds: bounds that change every sample (the TSS's)
-      // would pay for it without a use.
-      BoundsMemo& m = bounds_memo_;
-      if (!m.stop_valid) {
-        m.stop = StopConstants(m.bounds.dddx_max, -m.bounds.dddx_min, T_);
-        m.stop_valid = true;
-      }
+    BoundsMemo& m = bounds_memo_;
+    if (fast_ && m.stops > 0) {
+      // Made at the second stop under these bounds: bounds that change every sample (the TSS's)
+      // would pay for both directions and use one.
+      if (m.stops == 1) m.stop = StopConstants(m.bounds.dddx_max, -m.bounds.dddx_min, T_);
       stop = fastest_stop(de, dde, limits.room_up, limits.room_down, m.stop);
     } else {
       stop = fastest_stop(de, dde, limits, T_);
     }
+    if (m.stops < 2) ++m.stops;
     q = {de, dde, limits, stop, true};
   }
   return q.stop;
@@ -457,7 +455,16 @@ void JerkFilter::use_bounds(const Bounds& b) {
   const auto slack = [](double bound) { return precision::bound_slack_relative * std::max(1.0, std::abs(bound)); };
   const auto low = [&](double bound) { return bound - slack(bound); };
   const auto high = [&](double bound) { return bound + slack(bound); };
-  bounds_memo_ = {b, bounds_terms(b), {}, false, low(b.dx_min), high(b.dx_max), low(b.ddx_min), high(b.ddx_max), true};
+  // Field by field: the stop constants are left to cached_stop.
+  BoundsMemo& m = bounds_memo_;
+  m.bounds = b;
+  m.terms = bounds_terms(b);
+  m.stops = 0;
+  m.dx_low = low(b.dx_min);
+  m.dx_high = high(b.dx_max);
+  m.ddx_low = low(b.ddx_min);
+  m.ddx_high = high(b.ddx_max);
+  m.valid = true;
   reference_acceleration_.valid = false;
   state_acceleration_.valid = false;
   cruise_.valid = false;

@@ -159,8 +159,8 @@ class JerkFilter final : public TrajectoryFilter {
   struct BoundsMemo {
     Bounds bounds;
     BoundsTerms terms;
-    StopConstants stop;  // of the stop limits' jerks, for cached_stop
-    bool stop_valid = false;
+    StopConstants stop;  // of the stop limits' jerks, for cached_stop: made at its second stop
+    int stops = 0;       // stops made under these bounds, up to 2
     double dx_low = 0, dx_high = 0, ddx_low = 0, ddx_high = 0;  // within()'s limits
     bool valid = false;
   } bounds_memo_;

@@ -142,21 +142,38 @@ double braking_acceleration(double c, double J, double T) {
 StopConstants::StopConstants(double jerk_up, double jerk_down, double T)
     : positive(direction(jerk_down, jerk_up, T)), negative(direction(jerk_up, jerk_down, T)) {}
 
-Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& k) {
-  // Positive motion: (de, dde) on or above the pair of final arcs through the origin (the
-  // +ju arc for dde <= 0, the mirrored -jd arc for dde > 0). jerk_up T is negative.jd_T,
-  // jerk_up T^2 positive.arc_scale, and the other way round for jerk_down.
-  const double T = k.positive.T;
+namespace {
+
+// Positive motion: (de, dde) on or above the pair of final arcs through the origin (the +ju arc
+// for dde <= 0, the mirrored -jd arc for dde > 0); up_T = jerk_up T, up_T2 = jerk_up T^2, and
+// down_T, down_T2 likewise.
+bool positive_motion(double de, double dde, double T, double up_T, double up_T2, double down_T, double down_T2) {
   const double c = de + T * dde / 2;
-  const bool positive = dde <= 0 ? c >= k.positive.arc_scale * unit_braking_room(-dde / k.negative.jd_T - 1)
-                                 : -c < k.negative.arc_scale * unit_braking_room(dde / k.positive.jd_T - 1);
-  if (positive) return stop_positive(de, dde, room_down, k.positive);
+  return dde <= 0 ? c >= up_T2 * unit_braking_room(-dde / up_T - 1)
+                  : -c < down_T2 * unit_braking_room(dde / down_T - 1);
+}
+
+}  // namespace
+
+Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& k) {
+  // jerk_up T is negative.jd_T, jerk_up T^2 positive.arc_scale, and the other way round for
+  // jerk_down.
+  if (positive_motion(de, dde, k.positive.T, k.negative.jd_T, k.positive.arc_scale, k.positive.jd_T,
+                      k.negative.arc_scale)) {
+    return stop_positive(de, dde, room_down, k.positive);
+  }
   const Stop mirrored = stop_positive(-de, -dde, room_up, k.negative);
   return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples};
 }
 
 Stop fastest_stop(double de, double dde, const StopLimits& limits, double T) {
-  return fastest_stop(de, dde, limits.room_up, limits.room_down, StopConstants(limits.jerk_up, limits.jerk_down, T));
+  // The constants of the direction the motion takes only.
+  const double up = limits.jerk_up, down = limits.jerk_down;
+  if (positive_motion(de, dde, T, up * T, up * T * T, down * T, down * T * T)) {
+    return stop_positive(de, dde, limits.room_down, direction(down, up, T));
+  }
+  const Stop mirrored = stop_positive(-de, -dde, limits.room_up, direction(up, down, T));
+  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples};
 }
 
 }  // namespace tss::filter
