@@ -23,19 +23,23 @@
 //
 // Fast path (Decision::fast, the default): the same decision, bit for bit, without re-deriving
 // what cannot have changed. Every shortcut is either a memo keyed bit for bit on all the
-// inputs of a pure computation (the reference's feasibility, the viable interval of the state,
-// the whole cruise decision below), or a test proven to give the answer of the computation it
+// inputs of a pure computation, or a test proven to give the answer of the computation it
 // skips (a three- or four-sample landing is refused as soon as the first jerk it would need is
 // out of bounds, or when the error is provably too far from the reference for any landing in
-// four samples within the jerk bound). Cruising (a sample off the braking surface that took the
-// full-bound jerk toward it, and a next sample with the same velocity, acceleration,
-// reference slope and curvature and bounds: at a velocity bound, at a jerk or acceleration
-// bound with the state unchanged, toward a far reference) re-checks only what depends on the
-// position; so does resting on the reference (the on-reference test, with the feasibility and
-// zero-jerk viability of the same reference slope, curvature and bounds remembered). Riding
-// the braking surface is not shortcut: whether the state is still on it to the tolerance needs
-// the stop's offset, whose rounding cannot be predicted. Decision::full runs the whole
-// decision every sample (for tests).
+// four samples within the jerk bound; the velocity bounds are out of reach, so the viable
+// interval is the acceleration part's). The bounds are compared with the last sample's once
+// per step; what depends on them alone (the jerk limits, the far test's threshold, the stop's
+// constants) is kept until they change, and the memos made under them are cleared then. The
+// viable interval is kept in two parts: what depends on the acceleration (of the state, of the
+// reference) and the velocity terms. Cruising (a sample off the braking surface that took the
+// full-bound jerk toward it, and a next sample with the same velocity, acceleration, reference
+// slope and curvature and bounds: at a velocity bound, at a jerk or acceleration bound with the
+// state unchanged, toward a far reference) re-checks only what depends on the position; resting
+// on the reference checks its feasibility against the kept limits, the on-reference test, and on
+// a parabola whether its slope is within an interval where the velocity bounds were proven out
+// of reach. Riding the braking surface is not shortcut: whether the state is still on it to the
+// tolerance needs the stop's offset, whose rounding cannot be predicted. Decision::full runs the
+// whole decision every sample (for tests).
 
 #include <array>
 
@@ -100,9 +104,17 @@ class JerkFilter final : public TrajectoryFilter {
   double half_T2_ = 0, sixth_T3_ = 0;
 
   // The jerk of the whole decision, before the rounding residue is zeroed.
-  double decide(const Reference& reference, const Bounds& bounds);
-  // Decision::fast only: the cruise decision again, or false (then decide()).
-  bool cruise(const Reference& reference, const Bounds& bounds, double& jerk);
+  double decide_full(const Reference& reference, const Bounds& bounds);
+  // Decision::fast, after the cruise and resting tests of step() failed: the rest of the same
+  // decision (feasible: reference_feasible).
+  double decide_fast(const Reference& reference, const Bounds& bounds, bool feasible);
+  // step() with decide_fast(); not inlined, so that the registers the decision needs are not
+  // saved on step()'s resting and cruising paths.
+  [[gnu::noinline]] Sample decided_step(const Reference& reference, const Bounds& bounds, bool feasible);
+  // The decided jerk, its rounding residue zeroed, applied.
+  Sample finish(double jerk, const Bounds& bounds);
+  // Decision::fast only: the cruise decision again, or false (then decide_fast()).
+  bool cruise(const Reference& reference, double& jerk);
   // The parts of too_far_to_land's test that do not depend on the positions x and r.
   struct FarTerms {
     double e4_part = 0;       // E4 - e, E4 = e + 4 T de + 8 T^2 dde
@@ -110,7 +122,7 @@ class JerkFilter final : public TrajectoryFilter {
     double sum_rest = 0;      // S - g_e a_e
     double slack_rest = 0;    // T a_de + T^2 a_dde
   };
-  // What depends only on the bounds (and T): computed when the reference memo is.
+  // What depends only on the bounds (and T).
   struct BoundsTerms {
     double jerk_low = 0, jerk_high = 0;  // within()'s limits for a jerk
     double unit_jerk = 1;                // max(1, J), J the larger jerk bound
@@ -124,7 +136,16 @@ class JerkFilter final : public TrajectoryFilter {
   bool too_far_to_land(double e, double x, double r, const FarTerms& terms, const BoundsTerms& bounds) const;
   // dead_beat(e, de, dde)[0] outside the jerk bounds: the first test of dead_beat_feasible.
   bool dead_beat_first_jerk_out(double e, double de, double dde, const BoundsTerms& bounds) const;
+  // Decision::fast: the bounds memo made for these bounds (the memos made under the last ones
+  // cleared).
+  void use_bounds(const Bounds& bounds);
   JerkInterval viable_state_interval(const Bounds& bounds);
+  // within_interval(0, viable_jerk_interval(dr, ddr)) or ddr == 0: jerk 0 keeps the reference
+  // viable.
+  bool zero_jerk_viable(const Reference& reference, const Bounds& bounds);
+  void use_reference_acceleration(double ddr, const Bounds& bounds);
+  // zero_jerk_viable for ddr != 0 tested in full, and the memo's interval of dr widened.
+  bool zero_jerk_viable_tested(const Reference& reference, const Bounds& bounds);
 
   bool fast_ = true;
   long cruise_samples_ = 0;
@@ -133,27 +154,29 @@ class JerkFilter final : public TrajectoryFilter {
   std::array<double, 3> gain_column_max_{};
   double gain_error_ = 1;
 
-  // Memo of reference_feasible and of the zero-jerk viability, keyed on (dr, ddr, bounds).
-  struct ReferenceMemo {
-    double dr = 0, ddr = 0;
+  // Decision::fast: what depends only on the bounds, made again when they change bit for bit.
+  // The memos below are made under these bounds: cleared with them, so not keyed on them.
+  struct BoundsMemo {
     Bounds bounds;
     BoundsTerms terms;
-    bool feasible = false;
-    signed char zero_jerk_viable = -1;  // -1: not evaluated
+    StopConstants stop;  // of the stop limits' jerks, for cached_stop: made at its second stop
+    int stops = 0;       // stops made under these bounds, up to 2
+    double dx_low = 0, dx_high = 0, ddx_low = 0, ddx_high = 0;  // within()'s limits
     bool valid = false;
-  } reference_memo_;
-  // Memo of viable_jerk_interval(state.dx, state.ddx, bounds).
-  struct ViableMemo {
-    double dx = 0, ddx = 0;
-    Bounds bounds;
-    JerkInterval interval;
+  } bounds_memo_;
+  // viable_acceleration of the reference's ddr and of the state's ddx, keyed on that ddx.
+  struct AccelerationMemo {
+    ViableAcceleration part;
+    // Kept for the reference only: jerk 0 within part.jerk, and an interval of dr on which both
+    // velocity bounds are proven out of reach (so the viable interval is part.jerk).
+    bool zero_within = false;
+    double certain_low = 0, certain_high = -1;
     bool valid = false;
-  } viable_memo_;
+  } reference_acceleration_, state_acceleration_;
   // The last sample's decision when it was the full-bound jerk toward the braking surface from
   // the side hint: everything it took that does not depend on the positions x and r.
   struct Cruise {
-    double dx = 0, ddx = 0, dr = 0, ddr = 0;  // key, with the bounds
-    Bounds bounds;
+    double dx = 0, ddx = 0, dr = 0, ddr = 0;  // key (with the bounds of bounds_memo_)
     double de = 0, dde = 0;
     double u0_de = 0, u0_dde = 0;    // dead-beat first jerk: gain * de, gain * dde
     FarTerms far;
