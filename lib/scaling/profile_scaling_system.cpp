@@ -270,7 +270,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   recovering_ = recovering_ && !inside(now, bounds);
   const filter::Reference desired{input.desired.u, input.desired.du, input.desired.ddu};
 
-  // Step 2: anticipation. Narrowing never passes the current state, so it stays inside.
+  // Step 2: anticipation. Narrowing never passes the current state (so a state inside stays
+  // inside), and never widens a bound (a state already outside is brought back).
   for (int attempt = 0; attempt < 2 && !recovering_; ++attempt) {
     filter::JerkFilter trial = filter_;
     trial.step(desired, bounds);
@@ -280,24 +281,39 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     filter::Bounds there = next_estimate.bounds;
     there.dx_max = next_estimate.velocity_bound;  // as in bounds_now: the cap is in the profile
     if (inside(then, there)) break;
-    bounds.dx_max = std::max(now.dx, std::min(bounds.dx_max, there.dx_max));
-    bounds.ddx_max = std::max(now.ddx, std::min(bounds.ddx_max, there.ddx_max));
-    bounds.ddx_min = std::min(now.ddx, std::max(bounds.ddx_min, there.ddx_min));
+    bounds.dx_max = std::min(bounds.dx_max, std::max(now.dx, there.dx_max));
+    bounds.ddx_max = std::min(bounds.ddx_max, std::max(now.ddx, there.ddx_max));
+    bounds.ddx_min = std::max(bounds.ddx_min, std::min(now.ddx, there.ddx_min));
   }
   // Step 3: the filter follows whichever of u_d, the speed reference and rest at u_f asks for the
   // smallest jerk (the last keeps it from running past the end of the path).
   const filter::Reference candidates[] = {desired, speed_reference(now, bounds), {path_->length(), 0.0, 0.0}};
-  const filter::Reference* reference = &candidates[0];
+  // Toward u_d, S- as it will be where a brake onto u_d ends: S- tightens as the speed falls
+  // (the joints' f'' u'^2 share of their acceleration), and a brake planned with the S- of now
+  // runs past u_d. Never past the current u'', so a brake under way goes on.
+  filter::Bounds toward_desired = bounds;
+  const double du = std::max(now.dx, 0.0);
+  const double brake_time = (du - input.desired.du) / -bounds.ddx_min;
+  if (brake_time > 0) {
+    const double end_speed = std::clamp(input.desired.du + input.desired.ddu * brake_time, 0.0, du);
+    const double distance = (du * du - end_speed * end_speed) / (-2 * bounds.ddx_min);
+    const BoundsEstimate end =
+        intervals_at(std::clamp(now.x + distance, 0.0, path_->length()), end_speed, 0.0);
+    toward_desired.ddx_min = std::max(bounds.ddx_min, std::min(now.ddx, end.bounds.ddx_min));
+  }
+  const filter::Bounds* candidate_bounds[] = {&toward_desired, &bounds, &bounds};
+  std::size_t chosen = 0;
   double smallest = std::numeric_limits<double>::infinity();
-  for (const filter::Reference& candidate : candidates) {
+  for (std::size_t c = 0; c < 3; ++c) {
     filter::JerkFilter trial = filter_;
-    const double jerk = trial.step(candidate, bounds).jerk;
+    const double jerk = trial.step(candidates[c], *candidate_bounds[c]).jerk;
     if (jerk < smallest) {
       smallest = jerk;
-      reference = &candidate;
+      chosen = c;
     }
   }
-  const filter::Sample sample = filter_.step(*reference, bounds);
+  bounds = *candidate_bounds[chosen];
+  const filter::Sample sample = filter_.step(candidates[chosen], bounds);
   unsigned flags = static_cast<unsigned>(status);
   if (recovering_) flags |= static_cast<unsigned>(BoundsStatus::recovering);
   return {{sample.state.x, sample.state.dx, sample.state.ddx, sample.jerk}, parameter_bounds(bounds), flags};

@@ -26,3 +26,9 @@ add_executable(tss_scaling_run_tests tss_runs_test.cpp)
 target_link_libraries(tss_scaling_run_tests PRIVATE tss_simulation tss_runner GTest::gtest_main)
 target_compile_definitions(tss_scaling_run_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tss_scaling_run_tests PROPERTIES TIMEOUT 300)
+
+# The profile TSS on 210 seeded random splines over the three arms (long: not under the sanitizers).
+add_executable(tss_scaling_random_path_tests random_paths_test.cpp)
+target_link_libraries(tss_scaling_random_path_tests PRIVATE tss_simulation GTest::gtest_main)
+target_compile_definitions(tss_scaling_random_path_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tss_scaling_random_path_tests PROPERTIES TIMEOUT 600)
