@@ -44,6 +44,12 @@ InverseDynamicsController::InverseDynamicsController(const mjModel& plant_model,
     torque_min_[i] = std::isfinite(a.torque_min) || !fallback ? a.torque_min : settings.torque_min[j];
     torque_max_[i] = std::isfinite(a.torque_max) || !fallback ? a.torque_max : settings.torque_max[j];
   }
+  if (!(settings.friction_velocity > 0)) throw std::invalid_argument("controller: friction_velocity must be positive");
+  friction_velocity_ = settings.friction_velocity;
+  friction_ = Eigen::VectorXd::Zero(n);
+  if (settings.friction_compensation) {
+    for (int i = 0; i < n; ++i) friction_[i] = model_->dof_frictionloss[i];
+  }
   bias_ = Eigen::VectorXd::Zero(n);
   command_ = Eigen::VectorXd::Zero(n);
   work_ = Eigen::VectorXd::Zero(n);
@@ -74,7 +80,9 @@ void InverseDynamicsController::compute(const path::JointReference& desired, con
   evaluate_state(q_est, dq_est);
   command_ = desired.ddq + kd_.cwiseProduct(desired.dq - dq_est) + kp_.cwiseProduct(desired.q - q_est);
   multiply_inertia(command_, work_);
-  tau = (work_ + bias_).cwiseMax(torque_min_).cwiseMin(torque_max_);
+  work_ += bias_;
+  for (Eigen::Index i = 0; i < work_.size(); ++i) work_[i] += friction(i, desired.dq[i]);
+  tau = work_.cwiseMax(torque_min_).cwiseMin(torque_max_);
 }
 
 void InverseDynamicsController::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
@@ -95,6 +103,7 @@ void InverseDynamicsController::torque_along_path(const path::PathPoint& point, 
              kp_.cwiseProduct(point.f - q_est);
   multiply_inertia(command_, work_);
   b = work_ + bias_;
+  for (Eigen::Index i = 0; i < b.size(); ++i) b[i] += friction(i, point.df[i] * du);
 }
 
 }  // namespace tss::control

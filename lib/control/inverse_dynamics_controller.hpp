@@ -9,6 +9,8 @@
 // motor has none (or it has no motor), at the settings' torque_min / torque_max.
 // Units: rad, rad/s, rad/s^2, N m. No method allocates after construction.
 
+#include <algorithm>
+
 #include <Eigen/Core>
 
 #include "control/controller_settings.hpp"
@@ -41,6 +43,12 @@ class InverseDynamicsController {
   void torque_along_path(const path::PathPoint& point, double du, const Eigen::VectorXd& q_est,
                          const Eigen::VectorXd& dq_est, Eigen::VectorXd& a, Eigen::VectorXd& b);
 
+  // The Coulomb friction compensation of joint i at desired velocity dq [N m] (0 without it).
+  double friction(Eigen::Index i, double dq) const {
+    return friction_[i] * std::clamp(dq / friction_velocity_, -1.0, 1.0);
+  }
+  const Eigen::VectorXd& friction_torque() const { return friction_; }  // f_i [N m], 0 when off
+  double friction_velocity() const { return friction_velocity_; }      // [rad/s]
   // The joint acceleration the last compute() asked for, q''_d + K_D (..) + K_P (..) [rad/s^2].
   const Eigen::VectorXd& acceleration_command() const { return command_; }
   const Eigen::VectorXd& torque_min() const { return torque_min_; }  // actuator limits [N m]
@@ -59,6 +67,8 @@ class InverseDynamicsController {
   Eigen::VectorXd kp_, kd_;
   Eigen::VectorXd torque_min_, torque_max_;
   Eigen::VectorXd bias_, command_, work_;
+  Eigen::VectorXd friction_;  // f_i [N m]: the model's frictionloss, or 0 without compensation
+  double friction_velocity_ = 0.02;
 };
 
 }  // namespace tss::control

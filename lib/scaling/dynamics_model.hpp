@@ -8,9 +8,26 @@
 // it, so that callers on the control path allocate nothing. Methods are not const because an
 // implementation may keep scratch state (an mjData).
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Core>
 
 namespace tss::scaling {
+
+// The controller's Coulomb friction compensation on the desired joint velocity,
+// F_i(q') = torque_i sat(q' / velocity) (docs/manipulator.md#inverse-dynamics-controller): a
+// term of the commanded torque that is not rigid-body dynamics, so not in M and h.
+struct CoulombFriction {
+  Eigen::VectorXd torque;  // per joint [N m]
+  double velocity = 1;     // [rad/s]
+
+  double at(Eigen::Index i, double dq) const { return torque[i] * std::clamp(dq / velocity, -1.0, 1.0); }
+  // d/dt F_i along a motion with joint velocity dq and acceleration ddq.
+  double rate(Eigen::Index i, double dq, double ddq) const {
+    return std::abs(dq) < velocity ? torque[i] / velocity * ddq : 0.0;
+  }
+};
 
 class DynamicsModel {
  public:
@@ -28,6 +45,9 @@ class DynamicsModel {
   // than forming M.
   virtual void inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                                 const Eigen::VectorXd& ddq, Eigen::VectorXd& tau) = 0;
+
+  // The friction compensation the controller adds to M ddq + h, or null when it adds none.
+  virtual const CoulombFriction* coulomb_friction() const { return nullptr; }
 };
 
 }  // namespace tss::scaling

@@ -53,9 +53,12 @@ class PathDynamicsTable {
   void evaluate(double u, PathTorque& out) const;
   // The values at node i exactly (no interpolation).
   void at_node(int i, PathTorque& out) const;
+  // The model's friction compensation (a function of the joint velocity, not tabulated), or null.
+  const CoulombFriction* friction() const { return friction_.torque.size() > 0 ? &friction_ : nullptr; }
 
  private:
   double spacing_;
+  CoulombFriction friction_;  // empty when the model has none
   // dof x (intervals + 1): node values and node slopes of each coefficient.
   Eigen::MatrixXd a_, b_, d_, c_;
   Eigen::MatrixXd sa_, sb_, sd_, sc_;

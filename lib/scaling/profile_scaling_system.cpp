@@ -128,8 +128,16 @@ BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double dd
   t.a = p.a;
   t.b2 = p.b;
   t.b = (p.b * du + p.d) * du + p.c;
-  t.b0 = t.b - p.b * (du * du);
   t.b_rate = (p.da + 2 * p.b) * (du * ddu) + ((p.db * du + p.dd) * du + p.dc) * du + p.d * ddu;
+  if (const CoulombFriction* friction = table_.friction()) {
+    // The controller's friction compensation at the desired joint velocity and acceleration.
+    for (Eigen::Index i = 0; i < t.b.size(); ++i) {
+      const double dq = point_.df[i] * du;
+      t.b[i] += friction->at(i, dq);
+      t.b_rate[i] += friction->rate(i, dq, point_.ddf[i] * du * du + point_.df[i] * ddu);
+    }
+  }
+  t.b0 = t.b - p.b * (du * du);
   t.r3 = p.db;
   t.r1 = p.dc;
   t.r1_ddu = p.da + 2 * p.b;
@@ -243,10 +251,14 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   const filter::State now = filter_.state();
   if (input.t > 0) {
     // What the loop commanded over the last period beyond the model of the motion asked.
-    table_.evaluate(std::clamp(last_state_.x, 0.0, path_->length()), path_torque_);
+    const double last_u = std::clamp(last_state_.x, 0.0, path_->length()), last_du = std::max(last_state_.dx, 0.0);
+    table_.evaluate(last_u, path_torque_);
+    const CoulombFriction* friction = table_.friction();
+    if (friction != nullptr) path_->evaluate(last_u, point_);
     const double alpha = std::min(1.0, filter_.sample_time() / reserve_.disturbance_time);
     for (Eigen::Index i = 0; i < disturbance_.size(); ++i) {
-      const double model = path_torque_.torque(i, std::max(last_state_.dx, 0.0), last_state_.ddx);
+      double model = path_torque_.torque(i, last_du, last_state_.ddx);
+      if (friction != nullptr) model += friction->at(i, point_.df[i] * last_du);
       disturbance_[i] += alpha * (input.previous_torque[i] - model - disturbance_[i]);
     }
     narrow_torque_limits();

@@ -55,9 +55,12 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
     const auto feasible = [&](double x) {
       Interval ddu{std::max(-options.max_acceleration, -x / (2 * h)), std::min(options.max_acceleration, (next - x) / (2 * h))};
       const double speed = std::sqrt(x);
-      for (const JointRow& r : rows) {
+      for (std::size_t j = 0; j < rows.size(); ++j) {
+        const JointRow& r = rows[j];
+        // The controller's friction compensation at the joint's velocity f' u'.
+        const double friction = table.friction() ? table.friction()->at(static_cast<Eigen::Index>(j), r.df * speed) : 0.0;
         ddu.intersect(r.df, r.ddf * x, r.acc_lo, r.acc_hi);
-        ddu.intersect(r.a, r.b * x + r.d * speed + r.c, r.tau_lo, r.tau_hi);
+        ddu.intersect(r.a, r.b * x + r.d * speed + r.c + friction, r.tau_lo, r.tau_hi);
       }
       return ddu.feasible();
     };

@@ -321,6 +321,9 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
   require_non_negative(controller, "kd", s.controller.kd);
   s.controller.mass_scale = controller.number_or("mass_scale", 1);
   require_positive(controller, "mass_scale", s.controller.mass_scale);
+  s.controller.friction_compensation = controller.boolean_or("friction_compensation", false);
+  s.controller.friction_velocity = controller.number_or("friction_velocity", 0.02);
+  require_positive(controller, "friction_velocity", s.controller.friction_velocity);
   controller.finish();
 
   const YamlMap path_spec = root.map("path");

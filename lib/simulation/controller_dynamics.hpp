@@ -18,11 +18,15 @@ class ControllerDynamics final : public scaling::DynamicsModel {
   void bias(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, Eigen::VectorXd& h) override;
   void inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
                         Eigen::VectorXd& tau) override;
+  const scaling::CoulombFriction* coulomb_friction() const override {
+    return friction_.torque.isZero() ? nullptr : &friction_;
+  }
 
  private:
   control::InverseDynamicsController controller_;  // its own mjData: the plant's controller is untouched
   Eigen::MatrixXd M_;
   Eigen::VectorXd h_, zero_;
+  scaling::CoulombFriction friction_;  // the controller's compensation
 };
 
 }  // namespace tss::simulation
