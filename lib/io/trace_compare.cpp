@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "io/input_error.hpp"
+#include "io/trace_columns.hpp"
 
 namespace tss::io {
 
@@ -99,7 +100,7 @@ CompareResult compare_traces(const Trace& a, const Trace& b, const CompareOption
                                 std::to_string(result.rows_compared) + ")");
   }
 
-  const long a_time = a.find_column("t");
+  const long a_time = a.find_column(trace_columns::t);
   for (std::size_t ca = 0; ca < a.column_count(); ++ca) {
     const std::string& name = a.columns()[ca];
     const long cb_signed = b.find_column(name);
@@ -127,7 +128,7 @@ CompareResult compare_traces(const Trace& a, const Trace& b, const CompareOption
                                            : a.at(row, static_cast<std::size_t>(a_time)),
                                 a.at(row, ca), b.at(row, cb)};
     }
-    if (name == "t" && report.mismatches > 0) {
+    if (name == trace_columns::t && report.mismatches > 0) {
       // Every other column is then compared at different times; say so up front.
       const std::size_t row = report.first_mismatch_row;
       result.structural.push_back(printf_string(

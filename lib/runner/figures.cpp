@@ -349,7 +349,7 @@ std::vector<FilterTiming> measure_filter_timing(const scenario::FilterScenario& 
   for (long k = 0; k < samples; ++k) {
     const double t = static_cast<double>(k) * T;
     references.push_back(s.reference_at(t));
-    bounds.push_back(s.bounds_at(t));
+    bounds.push_back(s.bounds.at(t));
   }
 
   std::vector<FilterTiming> timings;

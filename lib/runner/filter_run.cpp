@@ -8,12 +8,23 @@
 #include "filter/factory.hpp"
 #include "io/interrupt.hpp"
 #include "io/json.hpp"
+#include "io/trace_columns.hpp"
 
 namespace tss::runner {
 
 namespace {
 
-const char* const kBoundColumns[] = {"dx_min", "dx_max", "ddx_min", "ddx_max", "dddx_min", "dddx_max"};
+namespace col = io::trace_columns;
+
+// The bound columns in trace order: dx_min, dx_max, ddx_min, ddx_max, dddx_min, dddx_max.
+std::vector<std::string> bound_columns() {
+  std::vector<std::string> out;
+  for (const char* quantity : {col::dx, col::ddx, col::dddx}) {
+    out.push_back(col::bound_min(quantity));
+    out.push_back(col::bound_max(quantity));
+  }
+  return out;
+}
 
 bool within_relative(double value, double target, double tolerance) {
   return std::abs(value - target) <= tolerance * std::max(1.0, std::abs(target));
@@ -26,14 +37,15 @@ FilterSummaryAccumulator::FilterSummaryAccumulator(const std::vector<std::string
     : breakpoints_(std::move(breakpoints)) {
   summary_.name = filter;
   const io::Trace names(columns);
-  x_ = names.column_index(filter + ".x");
-  dx_ = names.column_index(filter + ".dx");
-  ddx_ = names.column_index(filter + ".ddx");
-  jerk_ = names.column_index(filter + ".dddx");
-  r_ = names.column_index("r");
-  dr_ = names.column_index("dr");
-  ddr_ = names.column_index("ddr");
-  for (int i = 0; i < 6; ++i) bound_[i] = names.column_index(kBoundColumns[i]);
+  x_ = names.column_index(col::of_filter(filter, col::x));
+  dx_ = names.column_index(col::of_filter(filter, col::dx));
+  ddx_ = names.column_index(col::of_filter(filter, col::ddx));
+  jerk_ = names.column_index(col::of_filter(filter, col::dddx));
+  r_ = names.column_index(col::r);
+  dr_ = names.column_index(col::dr);
+  ddr_ = names.column_index(col::ddr);
+  const std::vector<std::string> bounds = bound_columns();
+  for (int i = 0; i < 6; ++i) bound_[i] = names.column_index(bounds[static_cast<std::size_t>(i)]);
 }
 
 void FilterSummaryAccumulator::add(std::span<const double> row) {
@@ -104,10 +116,11 @@ FilterSummary summarize_filter_trace(const io::Trace& trace, const std::string& 
 }
 
 std::vector<std::string> filter_trace_columns(const scenario::FilterScenario& s) {
-  std::vector<std::string> columns{"t", "r", "dr", "ddr"};
-  columns.insert(columns.end(), std::begin(kBoundColumns), std::end(kBoundColumns));
+  std::vector<std::string> columns{col::t, col::r, col::dr, col::ddr};
+  const std::vector<std::string> bounds = bound_columns();
+  columns.insert(columns.end(), bounds.begin(), bounds.end());
   for (const auto& name : s.filters) {
-    for (const char* suffix : {".x", ".dx", ".ddx", ".dddx"}) columns.push_back(name + suffix);
+    for (const char* quantity : {col::x, col::dx, col::ddx, col::dddx}) columns.push_back(col::of_filter(name, quantity));
   }
   return columns;
 }
@@ -138,7 +151,7 @@ FilterRun run_filter_scenario(const scenario::FilterScenario& s, io::TraceSink& 
     io::throw_if_interrupted();
     const double t = static_cast<double>(k) * T;
     const filter::Reference ref = s.reference_at(t);
-    const filter::Bounds& b = s.bounds_at(t);
+    const filter::Bounds& b = s.bounds.at(t);
     std::size_t c = 0;
     for (const double value : {t, ref.r, ref.dr, ref.ddr, b.dx_min, b.dx_max, b.ddx_min, b.ddx_max,
                                b.dddx_min, b.dddx_max}) {

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "io/interrupt.hpp"
+#include "io/trace_columns.hpp"
 #include "mujoco_model/mujoco_ptr.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/png.hpp"
@@ -14,6 +15,8 @@
 #include "scenario/yaml_map.hpp"
 
 namespace tss::runner {
+
+namespace col = io::trace_columns;
 
 namespace {
 
@@ -55,8 +58,8 @@ render::Panel joint_panel(ManipulatorColumns& columns, JointQuantity quantity, l
   render::Panel panel;
   panel.title = "joint " + number + " " + info.name;
   panel.y_label = info.unit;
-  const std::string name = quantity == JointQuantity::jerk ? "(ddq_des." + number + ")'"
-                                                           : std::string(info.column) + "." + number;
+  const std::string name = quantity == JointQuantity::jerk ? "(" + col::of_joint(col::ddq_des, joint + 1) + ")'"
+                                                           : col::of_joint(info.column, joint + 1);
   panel.series.push_back({name, columns.t(), columns.value(quantity, joint), render::palette(0)});
   panel.series.push_back({"upper", columns.t(), columns.upper(quantity, joint), kUpper,
                           render::LineStyle::bound});
@@ -150,27 +153,27 @@ std::string short_joint_name(long joint) {
 
 JointQuantityInfo joint_quantity_info(JointQuantity quantity) {
   switch (quantity) {
-    case JointQuantity::velocity: return {"velocity", "[rad/s]", "dq_des"};
-    case JointQuantity::acceleration: return {"acceleration", "[rad/s^2]", "ddq_des"};
+    case JointQuantity::velocity: return {"velocity", "[rad/s]", col::dq_des};
+    case JointQuantity::acceleration: return {"acceleration", "[rad/s^2]", col::ddq_des};
     case JointQuantity::jerk: return {"jerk", "[rad/s^3]", ""};
-    case JointQuantity::torque: return {"torque", "[N m]", "tau"};
+    case JointQuantity::torque: return {"torque", "[N m]", col::tau};
     case JointQuantity::torque_rate: break;
   }
-  return {"torque rate", "[N m/s]", "dtau"};
+  return {"torque rate", "[N m/s]", col::dtau};
 }
 
 ManipulatorColumns::ManipulatorColumns(const io::Trace& trace,
                                        const scenario::ManipulatorScenario& scenario, bool jerk_from_column)
     : columns_(trace), joints_(static_cast<long>(scenario.dof())) {
-  const std::span<const double> t = columns_["t"];
+  const std::span<const double> t = columns_[col::t];
   const std::size_t n = t.size();
   const double period = scenario.header.sample_time;
   for (long j = 0; j < joints_ && jerk_from_column; ++j) {
-    const std::span<const double> dddq = columns_["dddq_des." + std::to_string(j + 1)];
+    const std::span<const double> dddq = columns_[col::of_joint(col::dddq_des, j + 1)];
     jerk_.emplace_back(dddq.begin(), dddq.end());
   }
   for (long j = 0; j < joints_ && !jerk_from_column; ++j) {
-    const std::span<const double> ddq = columns_["ddq_des." + std::to_string(j + 1)];
+    const std::span<const double> ddq = columns_[col::of_joint(col::ddq_des, j + 1)];
     std::vector<double> jerk(n, kNaN);
     for (std::size_t k = 1; k < n; ++k) jerk[k] = (ddq[k] - ddq[k - 1]) / period;
     jerk_.push_back(std::move(jerk));
@@ -180,7 +183,7 @@ ManipulatorColumns::ManipulatorColumns(const io::Trace& trace,
   lower_.assign(quantities, std::vector<std::vector<double>>(joints, std::vector<double>(n)));
   upper_ = lower_;
   for (std::size_t k = 0; k < n; ++k) {
-    const scenario::JointLimits& limits = scenario.limits_at(t[k]);
+    const scenario::JointLimits& limits = scenario.limits.at(t[k]);
     for (const JointQuantity q : kQuantities) {
       const auto& in_force = intervals(limits, q);
       for (std::size_t j = 0; j < joints; ++j) {
@@ -193,7 +196,7 @@ ManipulatorColumns::ManipulatorColumns(const io::Trace& trace,
 
 std::span<const double> ManipulatorColumns::value(JointQuantity quantity, long joint) {
   if (quantity == JointQuantity::jerk) return jerk_[static_cast<std::size_t>(joint)];
-  return columns_[std::string(joint_quantity_info(quantity).column) + "." + std::to_string(joint + 1)];
+  return columns_[col::of_joint(joint_quantity_info(quantity).column, joint + 1)];
 }
 
 std::span<const double> ManipulatorColumns::lower(JointQuantity quantity, long joint) const {
@@ -225,14 +228,14 @@ void add_if_finite(render::Panel& panel, render::Series series) {
 }
 
 render::Figure parameter_figure(render::TraceColumns& columns) {
-  const std::span<const double> t = columns["t"];
+  const std::span<const double> t = columns[col::t];
   render::Figure figure;
   figure.x_label = "t [s]";
   render::Panel u;
   u.title = "time law u_d and parameter u";
   u.y_label = "[u]";
-  u.series.push_back({"u_d", t, columns["u_d"], render::palette(7)});
-  u.series.push_back({"u", t, columns["u"], render::palette(0)});
+  u.series.push_back({col::u_d, t, columns[col::u_d], render::palette(7)});
+  u.series.push_back({col::u, t, columns[col::u], render::palette(0)});
   figure.panels.push_back(std::move(u));
 
   struct Derivative {
@@ -243,9 +246,9 @@ render::Figure parameter_figure(render::TraceColumns& columns) {
     const char* upper;
   };
   const Derivative derivatives[] = {
-      {"du/dt against R-, R+", "[u/s]", "du", "R-", "R+"},
-      {"d2u/dt2 against S-, S+", "[u/s^2]", "ddu", "S-", "S+"},
-      {"d3u/dt3 against U-, U+", "[u/s^3]", "dddu", "U-", "U+"},
+      {"du/dt against R-, R+", "[u/s]", col::du, "R-", "R+"},
+      {"d2u/dt2 against S-, S+", "[u/s^2]", col::ddu, "S-", "S+"},
+      {"d3u/dt3 against U-, U+", "[u/s^3]", col::dddu, "U-", "U+"},
   };
   for (const Derivative& d : derivatives) {
     render::Panel panel;
@@ -253,8 +256,8 @@ render::Figure parameter_figure(render::TraceColumns& columns) {
     panel.y_label = d.unit;
     const std::string column = d.column;
     panel.series.push_back({column, t, columns[column], render::palette(0)});
-    add_if_finite(panel, {d.upper, t, columns[column + "_max"], kUpper, render::LineStyle::bound});
-    add_if_finite(panel, {d.lower, t, columns[column + "_min"], kLower, render::LineStyle::bound});
+    add_if_finite(panel, {d.upper, t, columns[col::bound_max(column)], kUpper, render::LineStyle::bound});
+    add_if_finite(panel, {d.lower, t, columns[col::bound_min(column)], kLower, render::LineStyle::bound});
     focus_on_data(panel);
     figure.panels.push_back(std::move(panel));
   }
@@ -333,7 +336,7 @@ std::filesystem::path write_run_video(const ScenarioRun& run, const std::filesys
   // qpos of each joint at t: the sample at or just before t (samples are T apart).
   const std::span<const double> t = columns.t();
   std::vector<std::span<const double>> q;
-  for (long j = 0; j < columns.joints(); ++j) q.push_back(columns.trace()["q." + std::to_string(j + 1)]);
+  for (long j = 0; j < columns.joints(); ++j) q.push_back(columns.trace()[col::of_joint(col::q, j + 1)]);
   const mjModel& model = *s.model;
   render::RunVideoSettings settings;
   settings.camera = motion_camera(model, q);

@@ -10,7 +10,7 @@
 // torques.png (tau against the torque limits, dtau against the torque-rate limits);
 // video.mp4, the arm posed from the q.i columns (camera framing the whole motion) beside du/dt
 // against R-, R+ and the joint torques mapped into their limits, growing over time.
-// The limits in force come from re-reading the scenario file (limits_at(t)).
+// The limits in force come from re-reading the scenario file (limits.at(t)).
 
 #include <filesystem>
 #include <map>
@@ -46,7 +46,7 @@ enum class JointQuantity { velocity, acceleration, jerk, torque, torque_rate };
 
 // Columns of a manipulator trace for figures, with what the trace does not hold: the jerk of
 // the desired motion (backward difference of ddq_des; NaN, so not drawn, at the first sample)
-// and, per sample, the lower and upper limits in force (scenario.limits_at(t)). Spans stay
+// and, per sample, the lower and upper limits in force (scenario.limits.at(t)). Spans stay
 // valid while this object lives.
 class ManipulatorColumns {
  public:

@@ -1,14 +1,13 @@
 #pragma once
 // The joint limits in force at time t [s], as the scaling systems read them.
 
-#include <functional>
-
 #include "scaling/joint_limits.hpp"
+#include "schedule/schedule.hpp"
 
 namespace tss::scaling {
 
-// Must stay valid while the scaling system lives. A change is recognised by the returned
-// object changing (its address).
-using LimitSchedule = std::function<const JointLimits&(double t)>;
+// A scaling system keeps its own copy; a change is recognised by the row in force changing
+// (its address), which stays put while the copy lives.
+using LimitSchedule = schedule::Schedule<JointLimits>;
 
 }  // namespace tss::scaling

@@ -37,7 +37,7 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   if (settings.look_ahead_points < 1) throw std::invalid_argument("ProfileScalingSystem: look_ahead_points < 1");
   torque_.resize(n);
   disturbance_.setZero(n);
-  adopt_limits(limits_(0.0));
+  adopt_limits(limits_.at(0.0));
 }
 
 void ProfileScalingSystem::narrow_torque_limits() {
@@ -235,7 +235,7 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
 }
 
 path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
-  const JointLimits& limits = limits_(input.t);
+  const JointLimits& limits = limits_.at(input.t);
   if (&limits != limits_in_force_) {
     adopt_limits(limits);
     recovering_ = true;

@@ -62,6 +62,9 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // path and computes the speed profile for the limits at t = 0.
   ProfileScalingSystem(std::shared_ptr<const path::Path> path, DynamicsModel& dynamics, LimitSchedule limits,
                        FeedbackReserve reserve, double sample_time, const ScalingSettings& settings);
+  // limits_in_force_ points into limits_: a copy or a move would leave it behind.
+  ProfileScalingSystem(const ProfileScalingSystem&) = delete;
+  ProfileScalingSystem& operator=(const ProfileScalingSystem&) = delete;
 
   path::SourceOutput next(const path::SourceInput& input) override;
 

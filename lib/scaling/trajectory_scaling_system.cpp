@@ -102,7 +102,7 @@ filter::Bounds TrajectoryScalingSystem::bounds_now(const path::SourceInput& inpu
                     kp_.cwiseProduct(point_.df * du - input.dq_est);
   torque_builder_.build(point_, du, ddu, c, *dynamics_, torque_);
 
-  const JointLimits& limits = limits_(input.t);
+  const JointLimits& limits = limits_.at(input.t);
   const BoundsEstimate estimate = estimator_.estimate(point_, du, ddu, torque_, limits);
   last_status_ = estimate.status;
   filter::Bounds bounds = estimate.bounds;

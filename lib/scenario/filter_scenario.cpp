@@ -9,14 +9,8 @@ namespace tss::scenario {
 
 namespace {
 
-// Index of the last entry whose time is <= t (entries sorted, first at or before t).
-template <typename Times>
-std::size_t last_at_or_before(const Times& times, double t) {
-  const auto it = std::upper_bound(times.begin(), times.end(), t + 1e-12);
-  return it == times.begin() ? 0 : static_cast<std::size_t>(it - times.begin() - 1);
-}
-
-SampledReference read_sampled(const YamlMap& spec, const std::filesystem::path& scenario_file) {
+// The samples of a CSV reference as rows of s.reference.
+void read_sampled(const YamlMap& spec, const std::filesystem::path& scenario_file, FilterScenario& s) {
   std::filesystem::path csv = spec.text("file");
   if (csv.is_relative()) csv = scenario_file.parent_path() / csv;
   io::Trace trace;
@@ -30,37 +24,37 @@ SampledReference read_sampled(const YamlMap& spec, const std::filesystem::path& 
     spec.fail("file", "reference CSV needs columns t and r");
   }
   if (trace.row_count() < 1) spec.fail("file", "reference CSV has no rows");
-  SampledReference out;
-  out.t = trace.column(trace.column_index("t"));
-  out.r = trace.column(trace.column_index("r"));
-  for (std::size_t i = 0; i < out.t.size(); ++i) {
-    if (!std::isfinite(out.t[i]) || !std::isfinite(out.r[i])) {
+  const std::vector<double> t = trace.column(trace.column_index("t"));
+  const std::vector<double> r = trace.column(trace.column_index("r"));
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!std::isfinite(t[i]) || !std::isfinite(r[i])) {
       spec.fail("file", "row " + std::to_string(i + 1) + " holds a non-finite value");
     }
-    if (i > 0 && !(out.t[i] > out.t[i - 1])) {
+    if (i > 0 && !(t[i] > t[i - 1])) {
       spec.fail("file", "column t must increase strictly (row " + std::to_string(i + 1) + ")");
     }
   }
-  out.has_derivatives = trace.find_column("dr") >= 0;
-  if (out.has_derivatives) {
-    out.dr = trace.column(trace.column_index("dr"));
-    out.ddr = trace.find_column("ddr") >= 0 ? trace.column(trace.column_index("ddr"))
-                                            : std::vector<double>(out.t.size(), 0.0);
+  s.sampled_has_derivatives = trace.find_column("dr") >= 0;
+  std::vector<double> dr, ddr;
+  if (s.sampled_has_derivatives) {
+    dr = trace.column(trace.column_index("dr"));
+    ddr = trace.find_column("ddr") >= 0 ? trace.column(trace.column_index("ddr"))
+                                        : std::vector<double>(t.size(), 0.0);
   } else {
     // Backward differences: the only estimate available online.
-    out.dr.assign(out.t.size(), 0.0);
-    out.ddr.assign(out.t.size(), 0.0);
-    for (std::size_t i = 1; i < out.t.size(); ++i) {
-      out.dr[i] = (out.r[i] - out.r[i - 1]) / (out.t[i] - out.t[i - 1]);
-      if (i > 1) out.ddr[i] = (out.dr[i] - out.dr[i - 1]) / (out.t[i] - out.t[i - 1]);
+    dr.assign(t.size(), 0.0);
+    ddr.assign(t.size(), 0.0);
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      dr[i] = (r[i] - r[i - 1]) / (t[i] - t[i - 1]);
+      if (i > 1) ddr[i] = (dr[i] - dr[i - 1]) / (t[i] - t[i - 1]);
     }
   }
-  for (std::size_t i = 0; i < out.t.size(); ++i) {
-    if (!std::isfinite(out.dr[i]) || !std::isfinite(out.ddr[i])) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!std::isfinite(dr[i]) || !std::isfinite(ddr[i])) {
       spec.fail("file", "row " + std::to_string(i + 1) + " holds a non-finite derivative");
     }
+    s.reference.add(t[i], {r[i], dr[i], ddr[i]});
   }
-  return out;
 }
 
 }  // namespace
@@ -91,32 +85,33 @@ FilterScenario read_filter_scenario(const YamlMap& root, const std::filesystem::
 
   const YAML::Node reference = root.node("reference");
   if (reference.IsMap()) {
-    s.sampled = read_sampled(YamlMap(reference, root.file(), "reference"), file);
+    read_sampled(YamlMap(reference, root.file(), "reference"), file, s);
     s.uses_sampled_reference = true;
   } else {
     for (const YamlMap& row : root.maps("reference")) {
-      ReferenceSegment seg{row.number("t"), row.number("r"), row.number_or("dr", 0),
-                           row.number_or("ddr", 0)};
+      const double t = row.number("t");
+      const filter::Reference segment{row.number("r"), row.number_or("dr", 0), row.number_or("ddr", 0)};
       row.finish();
-      if (!s.segments.empty() && !(seg.t > s.segments.back().t)) {
+      if (!s.reference.empty() && !(t > s.reference.rows().back().t)) {
         row.fail("t", "segment times must increase strictly");
       }
-      s.segments.push_back(seg);
+      s.reference.add(t, segment);
     }
-    if (s.segments.empty()) root.fail("reference", "expected at least one segment");
-    if (s.segments.front().t > 0) root.fail("reference", "the first segment must start at t = 0");
+    if (s.reference.empty()) root.fail("reference", "expected at least one segment");
+    if (s.reference.rows().front().t > 0) root.fail("reference", "the first segment must start at t = 0");
   }
 
   for (const YamlMap& row : root.maps("bounds")) {
-    BoundsRow entry{row.number("t"), read_bounds(row, "dx", "ddx", "dddx")};
+    const double t = row.number("t");
+    const filter::Bounds bounds = read_bounds(row, "dx", "ddx", "dddx");
     row.finish();
-    if (!s.bounds.empty() && !(entry.t > s.bounds.back().t)) {
+    if (!s.bounds.empty() && !(t > s.bounds.rows().back().t)) {
       row.fail("t", "bound rows' times must increase strictly");
     }
-    s.bounds.push_back(entry);
+    s.bounds.add(t, bounds);
   }
   if (s.bounds.empty()) root.fail("bounds", "expected at least one row");
-  if (s.bounds.front().t > 0) root.fail("bounds", "the first row must start at t = 0");
+  if (s.bounds.rows().front().t > 0) root.fail("bounds", "the first row must start at t = 0");
 
   s.filters = root.has("filters") ? root.texts("filters") : std::vector<std::string>{"proposed"};
   if (s.filters.empty()) root.fail("filters", "expected at least one filter");
@@ -135,36 +130,21 @@ FilterScenario read_filter_scenario(const YamlMap& root, const std::filesystem::
 }
 
 filter::Reference FilterScenario::reference_at(double t) const {
-  if (uses_sampled_reference) {
-    if (t < sampled.t.front()) return {sampled.r.front(), 0, 0};
-    // Between samples the reference continues on the parabola of its last sample.
-    const std::size_t i = last_at_or_before(sampled.t, t);
-    const double tau = t - sampled.t[i];
-    return {sampled.r[i] + sampled.dr[i] * tau + sampled.ddr[i] / 2 * tau * tau,
-            sampled.dr[i] + sampled.ddr[i] * tau, sampled.ddr[i]};
-  }
-  const std::size_t i = [&] {
-    std::size_t k = 0;
-    while (k + 1 < segments.size() && segments[k + 1].t <= t + 1e-12) ++k;
-    return k;
-  }();
-  const ReferenceSegment& seg = segments[i];
-  const double tau = t - seg.t;
-  return {seg.r + seg.dr * tau + seg.ddr / 2 * tau * tau, seg.dr + seg.ddr * tau, seg.ddr};
-}
-
-const filter::Bounds& FilterScenario::bounds_at(double t) const {
-  std::size_t k = 0;
-  while (k + 1 < bounds.size() && bounds[k + 1].t <= t + 1e-12) ++k;
-  return bounds[k].bounds;
+  // A CSV reference may start after t = 0: before its first sample it is at rest there.
+  const auto& first = reference.rows().front();
+  if (uses_sampled_reference && t < first.t) return {first.value.r, 0, 0};
+  // Between rows the reference continues on the parabola of the row in force.
+  const auto& [t0, row] = reference.row_at(t);
+  const double tau = t - t0;
+  return {row.r + row.dr * tau + row.ddr / 2 * tau * tau, row.dr + row.ddr * tau, row.ddr};
 }
 
 std::vector<double> FilterScenario::breakpoints() const {
   std::vector<double> out;
   if (uses_sampled_reference) {
-    out.push_back(sampled.t.front());
+    out.push_back(reference.rows().front().t);
   } else {
-    for (const auto& seg : segments) out.push_back(seg.t);
+    for (const auto& row : reference.rows()) out.push_back(row.t);
   }
   return out;
 }

@@ -7,40 +7,26 @@
 #include <vector>
 
 #include "filter/types.hpp"
+#include "schedule/schedule.hpp"
 #include "scenario/common.hpp"
 
 namespace tss::scenario {
-
-// A parabola r + dr (t - t0) + ddr/2 (t - t0)^2 that holds from t0 to the next segment.
-struct ReferenceSegment {
-  double t = 0;
-  double r = 0, dr = 0, ddr = 0;
-};
-
-// A sampled reference read from CSV; derivatives estimated by backward differences when absent.
-struct SampledReference {
-  std::vector<double> t, r, dr, ddr;
-  bool has_derivatives = false;
-};
-
-struct BoundsRow {
-  double t = 0;
-  filter::Bounds bounds;
-};
 
 struct FilterScenario {
   Header header;
   std::filesystem::path file;
   filter::State initial;
-  std::vector<ReferenceSegment> segments;  // used when sampled is empty
-  SampledReference sampled;
+  // Rows (t0, r, dr, ddr): the parabola r + dr (t - t0) + ddr/2 (t - t0)^2 holds from t0 to the
+  // next row. The segments of the file, or the samples of a CSV reference (derivatives from
+  // the file, or backward differences when it has no dr column). First row at t = 0.
+  schedule::Schedule<filter::Reference> reference;
   bool uses_sampled_reference = false;
-  std::vector<BoundsRow> bounds;           // sorted by t, first row at t = 0
+  bool sampled_has_derivatives = false;  // a CSV reference with a dr column
+  schedule::Schedule<filter::Bounds> bounds;  // first row at t = 0
   std::vector<std::string> filters;        // "proposed", "zm2002"
 
-  // The reference sample at time t: on the parabola of the segment (or CSV sample) in force.
+  // The reference sample at time t: on the parabola of the row in force.
   filter::Reference reference_at(double t) const;
-  const filter::Bounds& bounds_at(double t) const;
   // Times at which the reference jumps to a new segment (for time-to-reach statistics).
   std::vector<double> breakpoints() const;
 };

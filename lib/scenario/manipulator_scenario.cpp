@@ -246,14 +246,6 @@ JointLimits read_limits(const YamlMap& limits, long n, const mjModel& model, con
 
 }  // namespace
 
-const JointLimits& ManipulatorScenario::limits_at(double t) const {
-  const JointLimits* in_force = &limits;
-  for (const auto& change : limit_changes) {
-    if (change.t <= t + 1e-12) in_force = &change.limits;
-  }
-  return *in_force;
-}
-
 ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::filesystem::path& file) {
   ManipulatorScenario s;
   s.file = file;
@@ -332,9 +324,9 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
   s.time_law = read_time_law(law, s.time_law_type, s.path->length());
   law.finish();
 
-  s.limits = read_limits(root.map("limits"), n, *s.model, nullptr);
+  s.limits.add(0.0, read_limits(root.map("limits"), n, *s.model, nullptr));
   // Where the model gives a joint no motor range, the commanded torque saturates at its limit.
-  for (const auto& [lo, hi] : s.limits.torque) {
+  for (const auto& [lo, hi] : s.limits.at(0).torque) {
     s.controller.torque_min.push_back(lo);
     s.controller.torque_max.push_back(hi);
   }
@@ -345,7 +337,7 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
       const double t = row.number("t");
       if (!(t > last_t)) row.fail("t", "limit changes must come after t = 0 and in increasing time");
       last_t = t;
-      s.limit_changes.push_back({t, read_limits(row, n, *s.model, &s.limits_at(t))});
+      s.limits.add(t, read_limits(row, n, *s.model, &s.limits.at(t)));
     }
   } else {
     root.number_or("limit_changes", 0);  // marks the optional key as read
@@ -402,8 +394,7 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
         }
       }
     };
-    strict(s.limits, root);
-    for (const auto& change : s.limit_changes) strict(change.limits, root);
+    for (const auto& row : s.limits.rows()) strict(row.value, root);
   }
   root.finish();
   return s;

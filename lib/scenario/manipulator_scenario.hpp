@@ -19,6 +19,7 @@
 #include "path/path.hpp"
 #include "path/time_law.hpp"
 #include "scaling/scaling_settings.hpp"
+#include "schedule/schedule.hpp"
 #include "scenario/common.hpp"
 #include "sensor/sensor_settings.hpp"
 
@@ -45,18 +46,13 @@ struct ManipulatorScenario {
   std::shared_ptr<const path::Path> path;
   std::string time_law_type;             // quintic | constant_speed
   std::shared_ptr<const path::TimeLaw> time_law;
-  JointLimits limits;                    // in force from t = 0
-  struct LimitChange {
-    double t = 0;                        // [s], increasing, > 0
-    JointLimits limits;                  // in force from t on
-  };
-  std::vector<LimitChange> limit_changes;
+  // limits: in force from t = 0; then a row per limit_changes entry, in force from its t on.
+  schedule::Schedule<JointLimits> limits;
   Eigen::VectorXd initial;               // initial joint positions [rad], at rest
   bool scaling = false;                  // true: the TSS scales the time law
   scaling::ScalingSettings scaling_settings{scaling::ScalingMethod::reactive, {100, 1000, 1e5, 1, 10}, 8};
 
   Eigen::Index dof() const { return initial.size(); }
-  const JointLimits& limits_at(double t) const;
 };
 
 ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::filesystem::path& file);

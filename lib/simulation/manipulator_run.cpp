@@ -5,6 +5,7 @@
 
 #include "io/interrupt.hpp"
 #include "io/json.hpp"
+#include "io/trace_columns.hpp"
 #include "simulation/closed_loop.hpp"
 
 namespace tss::simulation {
@@ -25,17 +26,21 @@ void write_vector(io::JsonWriter& json, const std::string& key, const std::vecto
 }  // namespace
 
 std::vector<std::string> manipulator_trace_columns(long joints) {
-  std::vector<std::string> columns{"t",      "u_d",     "u",       "du",       "ddu",      "dddu",
-                                   "du_min", "du_max",  "ddu_min", "ddu_max",  "dddu_min", "dddu_max"};
+  namespace col = io::trace_columns;
+  std::vector<std::string> columns{col::t, col::u_d, col::u, col::du, col::ddu, col::dddu};
+  for (const char* quantity : {col::du, col::ddu, col::dddu}) {
+    columns.push_back(col::bound_min(quantity));
+    columns.push_back(col::bound_max(quantity));
+  }
   for (long i = 1; i <= joints; ++i) {
-    for (const char* name : {"q_des", "q", "q_est", "dq_des", "dq", "dq_est", "ddq_des", "ddq_est", "tau",
-                             "dtau"}) {
-      columns.push_back(std::string(name) + "." + std::to_string(i));
+    for (const char* name : {col::q_des, col::q, col::q_est, col::dq_des, col::dq, col::dq_est, col::ddq_des,
+                             col::ddq_est, col::tau, col::dtau}) {
+      columns.push_back(col::of_joint(name, i));
     }
   }
   // Beyond the contract, after every joint's group: the desired jerk q_d'''.
-  for (long i = 1; i <= joints; ++i) columns.push_back("dddq_des." + std::to_string(i));
-  columns.push_back("bounds_status");  // the TSS's flags (scaling::BoundsStatus); 0 without scaling
+  for (long i = 1; i <= joints; ++i) columns.push_back(col::of_joint(col::dddq_des, i));
+  columns.push_back(col::bounds_status);  // the TSS's flags (scaling::BoundsStatus); 0 without scaling
   return columns;
 }
 
@@ -79,7 +84,7 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
     const LoopSample& s = loop.step();
     const path::ParameterState& p = s.parameter.state;
     const path::ParameterBounds& b = s.parameter.bounds;
-    const scenario::JointLimits& limits = scenario.limits_at(s.t);
+    const scenario::JointLimits& limits = scenario.limits.at(s.t);
     std::size_t c = 0;
     for (const double v : {s.t, s.desired.u, p.u, p.du, p.ddu, p.dddu, b.du_min, b.du_max, b.ddu_min,
                            b.ddu_max, b.dddu_min, b.dddu_max}) {

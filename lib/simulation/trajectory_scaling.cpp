@@ -29,34 +29,26 @@ scaling::JointLimits to_scaling_limits(const scenario::JointLimits& in) {
 
 std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& s) {
   // The schedule as vectors, converted once: the control loop must not allocate.
-  auto schedule = std::make_shared<std::vector<std::pair<double, scaling::JointLimits>>>();
+  scaling::LimitSchedule limits;
   try {
-    schedule->emplace_back(0.0, to_scaling_limits(s.limits));
-    for (const auto& change : s.limit_changes) schedule->emplace_back(change.t, to_scaling_limits(change.limits));
+    for (const auto& row : s.limits.rows()) limits.add(row.t, to_scaling_limits(row.value));
   } catch (const std::invalid_argument& error) {
     throw io::InputError({s.file.string(), 0, 0}, "limits", error.what());
   }
-  auto limits_at = [schedule](double t) -> const scaling::JointLimits& {
-    const scaling::JointLimits* in_force = &schedule->front().second;
-    for (const auto& [from, limits] : *schedule) {
-      if (from <= t + 1e-12) in_force = &limits;
-    }
-    return *in_force;
-  };
   if (s.scaling_settings.method == scaling::ScalingMethod::profile) {
     // The feedback's share at rest, with a fifth more for the longer run (its largest value over
     // 2000 samples is about 3.5 standard deviations).
     const FeedbackShare share = measure_feedback_share(s);
     scaling::FeedbackReserve reserve{1.2 * share.torque, 1.2 * share.torque_rate};
     simulation::ControllerDynamics dynamics(*s.model, s.controller);
-    return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, limits_at, std::move(reserve),
+    return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, std::move(limits), std::move(reserve),
                                                            s.header.sample_time, s.scaling_settings);
   }
   const Eigen::Index n = s.dof();
   return std::make_unique<scaling::TrajectoryScalingSystem>(
       s.path, std::make_unique<simulation::ControllerDynamics>(*s.model, s.controller),
       Eigen::Map<const Eigen::VectorXd>(s.controller.kp.data(), n),
-      Eigen::Map<const Eigen::VectorXd>(s.controller.kd.data(), n), limits_at, s.header.sample_time,
+      Eigen::Map<const Eigen::VectorXd>(s.controller.kd.data(), n), std::move(limits), s.header.sample_time,
       s.scaling_settings);
 }
 

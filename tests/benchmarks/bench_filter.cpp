@@ -55,7 +55,7 @@ const Inputs& test_case() {
     const double T = in.scenario.header.sample_time;
     for (long k = 0; k < in.scenario.header.sample_count(); ++k) {
       in.references.push_back(in.scenario.reference_at(static_cast<double>(k) * T));
-      in.bounds.push_back(in.scenario.bounds_at(static_cast<double>(k) * T));
+      in.bounds.push_back(in.scenario.bounds.at(static_cast<double>(k) * T));
     }
     return in;
   }();

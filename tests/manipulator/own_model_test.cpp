@@ -81,7 +81,11 @@ TEST(OwnModel, GearedMotorAndGeneralisedForceMoveTheArmAsPlainMotors) {
 TEST(OwnModel, WithoutActuatorsTheScenarioLimitsSaturate) {
   const auto s = on_model("own_bare", planar2_variant("own_bare_model", ""));
   auto tight = s;
-  tight.limits.torque = {{-12, 12}, {-4, 4}};
+  ASSERT_EQ(s.limits.size(), 1u);
+  auto limits = s.limits.at(0);
+  limits.torque = {{-12, 12}, {-4, 4}};
+  tight.limits = {};
+  tight.limits.add(0.0, limits);
   tight.controller.torque_min = {-12, -4};
   tight.controller.torque_max = {12, 4};
   const auto run = simulation::run_manipulator(tight);

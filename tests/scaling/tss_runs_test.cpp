@@ -56,9 +56,11 @@ Excess judge(const scenario::ManipulatorScenario& s, const io::Trace& trace, dou
   for (std::size_t k = 0; k < trace.row_count(); ++k) {
     const double t = trace.at(k, 0);
     bool recovering = false;
-    for (const auto& change : s.limit_changes) recovering |= t >= change.t && t < change.t + kRecoveryWindow;
+    for (const auto& change : s.limits.rows()) {
+      recovering |= change.t > 0 && t >= change.t && t < change.t + kRecoveryWindow;
+    }
     if (recovering) continue;
-    const scenario::JointLimits& limits = s.limits_at(t);
+    const scenario::JointLimits& limits = s.limits.at(t);
     for (Eigen::Index i = 0; i < n; ++i) {
       const auto j = static_cast<std::size_t>(i);
       std::string joint = ".";  // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "." + s

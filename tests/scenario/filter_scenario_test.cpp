@@ -74,7 +74,7 @@ TEST_F(FilterScenarioTest, ReadsTheDesignExample) {
   EXPECT_EQ(s.file, file);
   EXPECT_EQ(s.initial.x, 0.5);
   EXPECT_FALSE(s.uses_sampled_reference);
-  ASSERT_EQ(s.segments.size(), 4u);
+  ASSERT_EQ(s.reference.size(), 4u);
   EXPECT_EQ(s.breakpoints(), (std::vector<double>{0.0, 0.5, 3.0, 6.0}));
   EXPECT_EQ(s.filters, (std::vector<std::string>{"proposed", "zm2002"}));
 
@@ -91,17 +91,17 @@ TEST_F(FilterScenarioTest, ReadsTheDesignExample) {
   expect_reference(s.reference_at(16.0), 1 + 5 + 10, 0.5 + 2, 0.2);
 
   ASSERT_EQ(s.bounds.size(), 2u);
-  const filter::Bounds& first = s.bounds_at(0.0);
+  const filter::Bounds& first = s.bounds.at(0.0);
   EXPECT_EQ(first.dx_min, -3);
   EXPECT_EQ(first.dx_max, 3.1);
   EXPECT_EQ(first.ddx_min, -5.1);
   EXPECT_EQ(first.ddx_max, 6.9);
   EXPECT_EQ(first.dddx_min, -25);
   EXPECT_EQ(first.dddx_max, 20);
-  EXPECT_EQ(s.bounds_at(6.399).dx_max, 3.1);
-  EXPECT_EQ(s.bounds_at(6.4).dx_max, 2.75);
-  EXPECT_EQ(s.bounds_at(6.4).dddx_min, -19);
-  EXPECT_EQ(s.bounds_at(100).ddx_max, 5.4);
+  EXPECT_EQ(s.bounds.at(6.399).dx_max, 3.1);
+  EXPECT_EQ(s.bounds.at(6.4).dx_max, 2.75);
+  EXPECT_EQ(s.bounds.at(6.4).dddx_min, -19);
+  EXPECT_EQ(s.bounds.at(100).ddx_max, 5.4);
 }
 
 TEST_F(FilterScenarioTest, OptionalKeysHaveDefaults) {
@@ -225,10 +225,18 @@ TEST_F(FilterScenarioTest, CsvReferenceWithoutDerivativesUsesBackwardDifferences
   dir_.write("ref.csv", "t,r\n0,0\n0.5,1\n1,3\n1.5,6\n");
   const FilterScenario s = read(write(with_csv_reference("{file: ref.csv}")));
   ASSERT_TRUE(s.uses_sampled_reference);
-  EXPECT_FALSE(s.sampled.has_derivatives);
-  EXPECT_EQ(s.sampled.r, (std::vector<double>{0, 1, 3, 6}));
-  EXPECT_EQ(s.sampled.dr, (std::vector<double>{0, 2, 4, 6}));
-  EXPECT_EQ(s.sampled.ddr, (std::vector<double>{0, 0, 4, 4}));
+  EXPECT_FALSE(s.sampled_has_derivatives);
+  std::vector<double> t, r, dr, ddr;
+  for (const auto& row : s.reference.rows()) {
+    t.push_back(row.t);
+    r.push_back(row.value.r);
+    dr.push_back(row.value.dr);
+    ddr.push_back(row.value.ddr);
+  }
+  EXPECT_EQ(t, (std::vector<double>{0, 0.5, 1, 1.5}));
+  EXPECT_EQ(r, (std::vector<double>{0, 1, 3, 6}));
+  EXPECT_EQ(dr, (std::vector<double>{0, 2, 4, 6}));
+  EXPECT_EQ(ddr, (std::vector<double>{0, 0, 4, 4}));
   expect_reference(s.reference_at(0.0), 0, 0, 0);
   // Between samples: the parabola of the last sample at or before t.
   expect_reference(s.reference_at(0.7), 1 + 2 * 0.2, 2, 0);
@@ -240,13 +248,13 @@ TEST_F(FilterScenarioTest, CsvReferenceWithoutDerivativesUsesBackwardDifferences
 TEST_F(FilterScenarioTest, CsvReferenceWithDerivativesUsesThem) {
   dir_.write("full.csv", "t,r,dr,ddr\n0,0,0.5,0.25\n1,2,1.5,-1\n");
   FilterScenario s = read(write(with_csv_reference("{file: full.csv}")));
-  EXPECT_TRUE(s.sampled.has_derivatives);
+  EXPECT_TRUE(s.sampled_has_derivatives);
   expect_reference(s.reference_at(0.5), 0.5 * 0.5 + 0.25 / 2 * 0.25, 0.5 + 0.25 * 0.5, 0.25);
   expect_reference(s.reference_at(1.0), 2, 1.5, -1);
 
   dir_.write("slope.csv", "t,r,dr\n0,0,0.5\n1,2,1.5\n");
   s = read(write(with_csv_reference("{file: slope.csv}")));
-  EXPECT_TRUE(s.sampled.has_derivatives);
+  EXPECT_TRUE(s.sampled_has_derivatives);
   expect_reference(s.reference_at(1.0), 2, 1.5, 0);
 }
 

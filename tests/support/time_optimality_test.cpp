@@ -60,11 +60,12 @@ scenario::ManipulatorScenario load(const std::filesystem::path& file) {
 // widest ever in force, and its time a lower bound for the whole run.
 bool initial_limits_are_widest(const scenario::ManipulatorScenario& s) {
   using L = scenario::JointLimits;
-  for (const auto& change : s.limit_changes) {
+  const L& initial = s.limits.at(0);
+  for (const auto& change : s.limits.rows()) {
     for (const auto member : {&L::velocity, &L::acceleration, &L::jerk, &L::torque, &L::torque_rate}) {
-      for (std::size_t j = 0; j < (s.limits.*member).size(); ++j) {
-        const auto [lo0, hi0] = (s.limits.*member)[j];
-        const auto [lo, hi] = (change.limits.*member)[j];
+      for (std::size_t j = 0; j < (initial.*member).size(); ++j) {
+        const auto [lo0, hi0] = (initial.*member)[j];
+        const auto [lo, hi] = (change.value.*member)[j];
         if (lo < lo0 || hi > hi0) return false;
       }
     }
@@ -120,9 +121,11 @@ MethodResult measure(const scenario::ManipulatorScenario& s, const io::Trace& t)
   for (std::size_t k = 0; k < t.row_count(); ++k) {
     const double time = t.at(k, ci_t);
     bool recovering = false;
-    for (const auto& change : s.limit_changes) recovering |= time >= change.t && time < change.t + kRecoveryWindow;
+    for (const auto& change : s.limits.rows()) {
+      recovering |= change.t > 0 && time >= change.t && time < change.t + kRecoveryWindow;
+    }
     if (recovering) continue;
-    const scenario::JointLimits& limits = s.limits_at(time);
+    const scenario::JointLimits& limits = s.limits.at(time);
     for (std::size_t j = 0; j < static_cast<std::size_t>(s.dof()); ++j) {
       for (std::size_t c = 0; c < 5; ++c) {
         const auto [lo, hi] = (limits.*kLimits[c])[j];
@@ -179,7 +182,7 @@ TEST(TimeOptimality, BothMethodsAgainstTheOracleAndTheUniformSlowdown) {
     const bool bound_holds = initial_limits_are_widest(scaled);
 
     simulation::ControllerDynamics model(*scaled.model, scaled.controller);
-    const ToppraResult oracle = toppra(*scaled.path, model, simulation::to_scaling_limits(scaled.limits), kOracleIntervals);
+    const ToppraResult oracle = toppra(*scaled.path, model, simulation::to_scaling_limits(scaled.limits.at(0)), kOracleIntervals);
     if (oracle.status != ToppraStatus::ok) {
       if (cyclic) {
         skipped.push_back(name + " (cyclic path; the oracle failed: " +

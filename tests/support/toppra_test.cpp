@@ -299,7 +299,7 @@ TEST(Toppra, MujocoArms) {
                        Case{"puma560-torque-scaled.yaml", 1.2}}) {
     const auto s = load(c.file);
     simulation::ControllerDynamics model(*s.model, s.controller);
-    const auto limits = to_vectors(s.limits);
+    const auto limits = to_vectors(s.limits.at(0));
     const ToppraResult r = toppra(*s.path, model, limits);
     ASSERT_EQ(r.status, ToppraStatus::ok) << c.file;
     const double grid = profile_excess(*s.path, model, limits, r, Sampling::grid_points);

@@ -50,7 +50,7 @@ double limit_excess(const scenario::ManipulatorScenario& s, const io::Trace& tra
   }
   double worst = -1;
   for (std::size_t k = 0; k < trace.row_count(); ++k) {
-    const scenario::JointLimits& limits = s.limits_at(trace.at(k, 0));
+    const scenario::JointLimits& limits = s.limits.at(trace.at(k, 0));
     for (std::size_t j = 0; j < joints.size(); ++j) {
       for (const Column& c : joints[j]) {
         const auto [lo, hi] = (limits.*c.limit)[j];

@@ -1,0 +1,3 @@
+add_executable(tss_schedule_tests schedule_test.cpp)
+target_link_libraries(tss_schedule_tests PRIVATE tss_schedule GTest::gtest_main)
+gtest_discover_tests(tss_schedule_tests)
