@@ -30,16 +30,17 @@ constexpr int kPlotWidth = 1200;
 constexpr int kPlotHeight = 900;
 constexpr render::FigureStyle kPlotStyle{.font_scale = 150};
 
-const scenario::JointLimits::Intervals& intervals(const scenario::JointLimits& limits,
-                                                  JointQuantity quantity) {
+// The lower and upper limits on quantity, per joint.
+std::pair<const Eigen::VectorXd&, const Eigen::VectorXd&> intervals(const scaling::JointLimits& limits,
+                                                                    JointQuantity quantity) {
   switch (quantity) {
-    case JointQuantity::velocity: return limits.velocity;
-    case JointQuantity::acceleration: return limits.acceleration;
-    case JointQuantity::jerk: return limits.jerk;
-    case JointQuantity::torque: return limits.torque;
+    case JointQuantity::velocity: return {limits.velocity_min, limits.velocity_max};
+    case JointQuantity::acceleration: return {limits.acceleration_min, limits.acceleration_max};
+    case JointQuantity::jerk: return {limits.jerk_min, limits.jerk_max};
+    case JointQuantity::torque: return {limits.torque_min, limits.torque_max};
     case JointQuantity::torque_rate: break;
   }
-  return limits.torque_rate;
+  return {limits.torque_rate_min, limits.torque_rate_max};
 }
 
 std::size_t index(JointQuantity quantity) { return static_cast<std::size_t>(quantity); }
@@ -183,12 +184,12 @@ ManipulatorColumns::ManipulatorColumns(const io::Trace& trace,
   lower_.assign(quantities, std::vector<std::vector<double>>(joints, std::vector<double>(n)));
   upper_ = lower_;
   for (std::size_t k = 0; k < n; ++k) {
-    const scenario::JointLimits& limits = scenario.limits.at(t[k]);
+    const scaling::JointLimits& limits = scenario.limits.at(t[k]);
     for (const JointQuantity q : kQuantities) {
-      const auto& in_force = intervals(limits, q);
+      const auto [lower, upper] = intervals(limits, q);
       for (std::size_t j = 0; j < joints; ++j) {
-        lower_[index(q)][j][k] = in_force[j].first;
-        upper_[index(q)][j][k] = in_force[j].second;
+        lower_[index(q)][j][k] = lower[static_cast<Eigen::Index>(j)];
+        upper_[index(q)][j][k] = upper[static_cast<Eigen::Index>(j)];
       }
     }
   }

@@ -76,12 +76,14 @@ std::vector<Eigen::VectorXd> configurations(const YamlMap& map, const std::strin
 
 enum class Sign { any, zero_inside };
 
-// One [lower, upper] interval per joint.
-JointLimits::Intervals joint_intervals(const YamlMap& map, const std::string& key, long joints, Sign sign) {
+// One [lower, upper] interval per joint, into lower and upper.
+void joint_intervals(const YamlMap& map, const std::string& key, long joints, Sign sign, Eigen::VectorXd& lower_out,
+                     Eigen::VectorXd& upper_out) {
   const YAML::Node list = map.node(key);
   if (!list.IsSequence()) map.fail(key, "expected a list of [lower, upper] pairs, one per joint");
   if (static_cast<long>(list.size()) != joints) map.fail(key, per_joint_message(joints, list.size()));
-  JointLimits::Intervals out;
+  lower_out.resize(joints);
+  upper_out.resize(joints);
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node pair = list[i];
     const std::string where = element_key(map, key, i);
@@ -95,9 +97,9 @@ JointLimits::Intervals joint_intervals(const YamlMap& map, const std::string& ke
     if (sign == Sign::zero_inside && (lower > 0 || upper < 0)) {
       fail_at(map, pair, where, "expected lower <= 0 <= upper (rest must be allowed)");
     }
-    out.emplace_back(lower, upper);
+    lower_out[static_cast<Eigen::Index>(i)] = lower;
+    upper_out[static_cast<Eigen::Index>(i)] = upper;
   }
-  return out;
 }
 
 void require_positive(const YamlMap& map, const std::string& key, double value) {
@@ -219,19 +221,20 @@ void check_initial(const YamlMap& root, const Eigen::VectorXd& q, const mjModel&
 }
 
 // Reads per-joint limits; with `previous`, a limit change: keys left out keep their values.
-JointLimits read_limits(const YamlMap& limits, long n, const mjModel& model, const JointLimits* previous) {
-  JointLimits out = previous != nullptr ? *previous : JointLimits{};
-  const auto read = [&](const char* key, JointLimits::Intervals& target, Sign sign) {
-    if (previous == nullptr || limits.has(key)) target = joint_intervals(limits, key, n, sign);
+scaling::JointLimits read_limits(const YamlMap& limits, long n, const mjModel& model,
+                                 const scaling::JointLimits* previous) {
+  scaling::JointLimits out = previous != nullptr ? *previous : scaling::JointLimits{};
+  const auto read = [&](const char* key, Eigen::VectorXd& lower, Eigen::VectorXd& upper, Sign sign) {
+    if (previous == nullptr || limits.has(key)) joint_intervals(limits, key, n, sign, lower, upper);
   };
-  read("velocity", out.velocity, Sign::zero_inside);
-  read("acceleration", out.acceleration, Sign::zero_inside);
-  read("jerk", out.jerk, Sign::zero_inside);
-  read("torque", out.torque, Sign::any);
-  read("torque_rate", out.torque_rate, Sign::zero_inside);
+  read("velocity", out.velocity_min, out.velocity_max, Sign::zero_inside);
+  read("acceleration", out.acceleration_min, out.acceleration_max, Sign::zero_inside);
+  read("jerk", out.jerk_min, out.jerk_max, Sign::zero_inside);
+  read("torque", out.torque_min, out.torque_max, Sign::any);
+  read("torque_rate", out.torque_rate_min, out.torque_rate_max, Sign::zero_inside);
   const mujoco_model::ModelActuation actuation = mujoco_model::model_actuation(model);
   for (long i = 0; i < n; ++i) {
-    const auto [lo, hi] = out.torque[static_cast<std::size_t>(i)];
+    const double lo = out.torque_min[i], hi = out.torque_max[i];
     const mujoco_model::JointActuation& motor = actuation.joints[static_cast<std::size_t>(i)];
     const double act_lo = motor.torque_min, act_hi = motor.torque_max;
     if (lo < act_lo || hi > act_hi) {
@@ -326,9 +329,9 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
 
   s.limits.add(0.0, read_limits(root.map("limits"), n, *s.model, nullptr));
   // Where the model gives a joint no motor range, the commanded torque saturates at its limit.
-  for (const auto& [lo, hi] : s.limits.at(0).torque) {
-    s.controller.torque_min.push_back(lo);
-    s.controller.torque_max.push_back(hi);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    s.controller.torque_min.push_back(s.limits.at(0).torque_min[i]);
+    s.controller.torque_max.push_back(s.limits.at(0).torque_max[i]);
   }
   s.model_note = mujoco_model::model_actuation(*s.model).note;
   if (root.has("limit_changes")) {
@@ -386,12 +389,23 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
   }
   if (s.scaling) {
     // The bounds estimator needs strict lower < 0 < upper on the kinematic limits.
-    const auto strict = [&](const JointLimits& limits, const YamlMap& where) {
-      for (const auto* intervals : {&limits.velocity, &limits.acceleration, &limits.jerk, &limits.torque_rate}) {
-        for (const auto& [lo, hi] : *intervals) {
-          if (!(lo < 0 && hi > 0)) where.fail("limits", "with scaling: true every velocity, acceleration, "
-                                                        "jerk and torque_rate limit needs lower < 0 < upper");
+    const auto strict = [&](const scaling::JointLimits& l, const YamlMap& where) {
+      for (const auto& [lower, upper] : {std::pair{&l.velocity_min, &l.velocity_max},
+                                         std::pair{&l.acceleration_min, &l.acceleration_max},
+                                         std::pair{&l.jerk_min, &l.jerk_max},
+                                         std::pair{&l.torque_rate_min, &l.torque_rate_max}}) {
+        for (Eigen::Index i = 0; i < lower->size(); ++i) {
+          if (!((*lower)[i] < 0 && (*upper)[i] > 0)) {
+            where.fail("limits", "with scaling: true every velocity, acceleration, "
+                                 "jerk and torque_rate limit needs lower < 0 < upper");
+          }
         }
+      }
+      // What else the TSS needs of its limits (a torque range that is not a single value).
+      try {
+        scaling::validate(l, n);
+      } catch (const std::invalid_argument& error) {
+        where.fail("limits", error.what());
       }
     };
     for (const auto& row : s.limits.rows()) strict(row.value, root);

@@ -18,18 +18,13 @@
 #include "estimation/kalman_settings.hpp"
 #include "path/path.hpp"
 #include "path/time_law.hpp"
+#include "scaling/joint_limits.hpp"
 #include "scaling/scaling_settings.hpp"
 #include "schedule/schedule.hpp"
 #include "scenario/common.hpp"
 #include "sensor/sensor_settings.hpp"
 
 namespace tss::scenario {
-
-// Per-joint [lower, upper] intervals (thesis 2.1-2.5). Units: rad/s, rad/s^2, rad/s^3, N m, N m/s.
-struct JointLimits {
-  using Intervals = std::vector<std::pair<double, double>>;
-  Intervals velocity, acceleration, jerk, torque, torque_rate;
-};
 
 struct ManipulatorScenario {
   Header header;
@@ -47,7 +42,7 @@ struct ManipulatorScenario {
   std::string time_law_type;             // quintic | constant_speed
   std::shared_ptr<const path::TimeLaw> time_law;
   // limits: in force from t = 0; then a row per limit_changes entry, in force from its t on.
-  schedule::Schedule<JointLimits> limits;
+  schedule::Schedule<scaling::JointLimits> limits;
   Eigen::VectorXd initial;               // initial joint positions [rad], at rest
   bool scaling = false;                  // true: the TSS scales the time law
   scaling::ScalingSettings scaling_settings{scaling::ScalingMethod::reactive, {100, 1000, 1e5, 1, 10}, 8};

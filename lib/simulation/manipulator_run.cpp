@@ -13,8 +13,8 @@ namespace tss::simulation {
 namespace {
 
 // How far x lies outside [lower, upper] (0 inside).
-double excess(double x, std::pair<double, double> bounds) {
-  return std::max({bounds.first - x, x - bounds.second, 0.0});
+double excess(double x, double lower, double upper) {
+  return std::max({lower - x, x - upper, 0.0});
 }
 
 void write_vector(io::JsonWriter& json, const std::string& key, const std::vector<double>& values) {
@@ -84,7 +84,7 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
     const LoopSample& s = loop.step();
     const path::ParameterState& p = s.parameter.state;
     const path::ParameterBounds& b = s.parameter.bounds;
-    const scenario::JointLimits& limits = scenario.limits.at(s.t);
+    const scaling::JointLimits& limits = scenario.limits.at(s.t);
     std::size_t c = 0;
     for (const double v : {s.t, s.desired.u, p.u, p.du, p.ddu, p.dddu, b.du_min, b.du_max, b.ddu_min,
                            b.ddu_max, b.dddu_min, b.dddu_max}) {
@@ -97,11 +97,12 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
         row[c++] = v;
       }
       JointViolation& v = summary.violations[j];
-      v.velocity = std::max(v.velocity, excess(s.reference.dq[i], limits.velocity[j]));
-      v.acceleration = std::max(v.acceleration, excess(s.reference.ddq[i], limits.acceleration[j]));
-      v.jerk = std::max(v.jerk, excess(s.reference.dddq[i], limits.jerk[j]));
-      v.torque = std::max(v.torque, excess(s.tau[i], limits.torque[j]));
-      v.torque_rate = std::max(v.torque_rate, excess(s.dtau[i], limits.torque_rate[j]));
+      v.velocity = std::max(v.velocity, excess(s.reference.dq[i], limits.velocity_min[i], limits.velocity_max[i]));
+      v.acceleration = std::max(v.acceleration,
+                                excess(s.reference.ddq[i], limits.acceleration_min[i], limits.acceleration_max[i]));
+      v.jerk = std::max(v.jerk, excess(s.reference.dddq[i], limits.jerk_min[i], limits.jerk_max[i]));
+      v.torque = std::max(v.torque, excess(s.tau[i], limits.torque_min[i], limits.torque_max[i]));
+      v.torque_rate = std::max(v.torque_rate, excess(s.dtau[i], limits.torque_rate_min[i], limits.torque_rate_max[i]));
       summary.max_tracking_error[j] =
           std::max(summary.max_tracking_error[j], std::abs(s.reference.q[i] - s.q[i]));
       if (s.tau[i] <= torque_min[i] || s.tau[i] >= torque_max[i]) ++summary.saturated_samples[j];

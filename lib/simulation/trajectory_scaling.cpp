@@ -10,31 +10,9 @@
 
 namespace tss::simulation {
 
-scaling::JointLimits to_scaling_limits(const scenario::JointLimits& in) {
-  const auto n = static_cast<Eigen::Index>(in.velocity.size());
-  scaling::JointLimits out;
-  const auto split = [n](const scenario::JointLimits::Intervals& intervals, Eigen::VectorXd& lo, Eigen::VectorXd& hi) {
-    lo.resize(n);
-    hi.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) std::tie(lo[i], hi[i]) = intervals[static_cast<std::size_t>(i)];
-  };
-  split(in.velocity, out.velocity_min, out.velocity_max);
-  split(in.acceleration, out.acceleration_min, out.acceleration_max);
-  split(in.jerk, out.jerk_min, out.jerk_max);
-  split(in.torque, out.torque_min, out.torque_max);
-  split(in.torque_rate, out.torque_rate_min, out.torque_rate_max);
-  scaling::validate(out, n);
-  return out;
-}
-
 std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& s) {
-  // The schedule as vectors, converted once: the control loop must not allocate.
-  scaling::LimitSchedule limits;
-  try {
-    for (const auto& row : s.limits.rows()) limits.add(row.t, to_scaling_limits(row.value));
-  } catch (const std::invalid_argument& error) {
-    throw io::InputError({s.file.string(), 0, 0}, "limits", error.what());
-  }
+  // The TSS's own copy of the schedule, checked when the scenario was read.
+  scaling::LimitSchedule limits = s.limits;
   if (s.scaling_settings.method == scaling::ScalingMethod::profile) {
     // The feedback's share at rest, with a fifth more for the longer run (its largest value over
     // 2000 samples is about 3.5 standard deviations).

@@ -6,15 +6,10 @@
 #include <memory>
 
 #include "path/parameter_source.hpp"
-#include "scaling/joint_limits.hpp"
 #include "scenario/manipulator_scenario.hpp"
 
 namespace tss::simulation {
 
 std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& scenario);
-
-// A scenario's per-joint [lower, upper] limits as the vectors the TSS reads; throws
-// std::invalid_argument (scaling::validate) when they are not valid.
-scaling::JointLimits to_scaling_limits(const scenario::JointLimits& limits);
 
 }  // namespace tss::simulation

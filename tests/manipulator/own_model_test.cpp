@@ -83,7 +83,8 @@ TEST(OwnModel, WithoutActuatorsTheScenarioLimitsSaturate) {
   auto tight = s;
   ASSERT_EQ(s.limits.size(), 1u);
   auto limits = s.limits.at(0);
-  limits.torque = {{-12, 12}, {-4, 4}};
+  limits.torque_min = Eigen::Vector2d(-12, -4);
+  limits.torque_max = Eigen::Vector2d(12, 4);
   tight.limits = {};
   tight.limits.add(0.0, limits);
   tight.controller.torque_min = {-12, -4};

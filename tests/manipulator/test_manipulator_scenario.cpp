@@ -44,7 +44,8 @@ TEST(ManipulatorScenario, ReadsAValidScenario) {
   EXPECT_EQ(s.time_law_type, "quintic");
   EXPECT_DOUBLE_EQ(s.time_law->end_time(), 1.6);
   EXPECT_EQ(s.initial[0], -1.2);  // default: the path start
-  EXPECT_EQ(s.limits.at(0).torque[1], std::make_pair(-20.0, 20.0));
+  EXPECT_EQ(s.limits.at(0).torque_min[1], -20.0);
+  EXPECT_EQ(s.limits.at(0).torque_max[1], 20.0);
   EXPECT_FALSE(s.scaling);
   EXPECT_EQ(s.estimator.measurement_variance[0], 0.0);
 }
@@ -141,10 +142,11 @@ TEST(ManipulatorScenario, LimitChangesKeepWhatTheyLeaveOut) {
                                    "limit_changes:\n  - {t: 1.0, velocity: [[-1, 1], [-1.5, 1.5]]}\nscaling: false");
   const auto s = load_scenario("limit-changes", text);
   ASSERT_EQ(s.limits.size(), 2u);
-  EXPECT_EQ(s.limits.at(0.5).velocity[0].second, 2.5);
-  EXPECT_EQ(s.limits.at(1.0).velocity[0].second, 1.0);
-  EXPECT_EQ(s.limits.at(2.0).velocity[1].first, -1.5);
-  EXPECT_EQ(s.limits.at(2.0).torque, s.limits.at(0).torque);
+  EXPECT_EQ(s.limits.at(0.5).velocity_max[0], 2.5);
+  EXPECT_EQ(s.limits.at(1.0).velocity_max[0], 1.0);
+  EXPECT_EQ(s.limits.at(2.0).velocity_min[1], -1.5);
+  EXPECT_EQ(s.limits.at(2.0).torque_min, s.limits.at(0).torque_min);
+  EXPECT_EQ(s.limits.at(2.0).torque_max, s.limits.at(0).torque_max);
   const std::string backwards = replace(planar2_yaml(), "scaling: false",
                                         "limit_changes:\n  - {t: 0, velocity: [[-1, 1], [-1, 1]]}\nscaling: false");
   expect_error("limit-changes-t", backwards, "limit_changes[0].t", 32, "increasing time");

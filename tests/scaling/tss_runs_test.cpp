@@ -60,25 +60,24 @@ Excess judge(const scenario::ManipulatorScenario& s, const io::Trace& trace, dou
       recovering |= change.t > 0 && t >= change.t && t < change.t + kRecoveryWindow;
     }
     if (recovering) continue;
-    const scenario::JointLimits& limits = s.limits.at(t);
+    const scaling::JointLimits& limits = s.limits.at(t);
     for (Eigen::Index i = 0; i < n; ++i) {
-      const auto j = static_cast<std::size_t>(i);
       std::string joint = ".";  // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "." + s
       joint += std::to_string(i + 1);
-      const auto check = [&](const char* column, const std::pair<double, double>& limit, double tolerance) {
+      const auto check = [&](const char* column, double lower, double upper, double tolerance) {
         const double value = trace.at(k, trace.column_index(column + joint));
-        const double scale = std::max(std::abs(limit.first), std::abs(limit.second));
-        const double excess = (std::max(value - limit.second, limit.first - value)) / scale - tolerance;
+        const double scale = std::max(std::abs(lower), std::abs(upper));
+        const double excess = (std::max(value - upper, lower - value)) / scale - tolerance;
         if (excess > out.worst) {
           out.worst = excess;
           out.where = std::string(column) + joint + " at t = " + std::to_string(t) + " s: " + std::to_string(value);
         }
       };
-      check("dq_des", limits.velocity[j], kinematic);
-      check("ddq_des", limits.acceleration[j], kinematic);
-      check("dddq_des", limits.jerk[j], kinematic);
-      check("tau", limits.torque[j], torque);
-      check("dtau", limits.torque_rate[j], torque_rate);
+      check("dq_des", limits.velocity_min[i], limits.velocity_max[i], kinematic);
+      check("ddq_des", limits.acceleration_min[i], limits.acceleration_max[i], kinematic);
+      check("dddq_des", limits.jerk_min[i], limits.jerk_max[i], kinematic);
+      check("tau", limits.torque_min[i], limits.torque_max[i], torque);
+      check("dtau", limits.torque_rate_min[i], limits.torque_rate_max[i], torque_rate);
     }
   }
   return out;

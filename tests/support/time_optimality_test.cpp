@@ -59,14 +59,17 @@ scenario::ManipulatorScenario load(const std::filesystem::path& file) {
 // Every later limit interval within the one in force at t = 0: the oracle's limits are then the
 // widest ever in force, and its time a lower bound for the whole run.
 bool initial_limits_are_widest(const scenario::ManipulatorScenario& s) {
-  using L = scenario::JointLimits;
+  using L = scaling::JointLimits;
   const L& initial = s.limits.at(0);
   for (const auto& change : s.limits.rows()) {
-    for (const auto member : {&L::velocity, &L::acceleration, &L::jerk, &L::torque, &L::torque_rate}) {
-      for (std::size_t j = 0; j < (initial.*member).size(); ++j) {
-        const auto [lo0, hi0] = (initial.*member)[j];
-        const auto [lo, hi] = (change.value.*member)[j];
-        if (lo < lo0 || hi > hi0) return false;
+    for (const auto& [lower, upper] : {std::pair{&L::velocity_min, &L::velocity_max},
+                                       std::pair{&L::acceleration_min, &L::acceleration_max},
+                                       std::pair{&L::jerk_min, &L::jerk_max}, std::pair{&L::torque_min, &L::torque_max},
+                                       std::pair{&L::torque_rate_min, &L::torque_rate_max}}) {
+      for (Eigen::Index j = 0; j < (initial.*lower).size(); ++j) {
+        if ((change.value.*lower)[j] < (initial.*lower)[j] || (change.value.*upper)[j] > (initial.*upper)[j]) {
+          return false;
+        }
       }
     }
   }
@@ -106,9 +109,11 @@ MethodResult measure(const scenario::ManipulatorScenario& s, const io::Trace& t)
   if (t.row_count() > 0) out.end_gap = u_f - t.at(t.row_count() - 1, ci_u);
 
   static const char* const kColumns[5] = {"tau", "dtau", "dq_des", "ddq_des", "dddq_des"};
-  using L = scenario::JointLimits;
-  static constexpr L::Intervals L::*kLimits[5] = {&L::torque, &L::torque_rate, &L::velocity, &L::acceleration,
-                                                   &L::jerk};
+  using L = scaling::JointLimits;
+  static constexpr Eigen::VectorXd L::*kLower[5] = {&L::torque_min, &L::torque_rate_min, &L::velocity_min,
+                                                    &L::acceleration_min, &L::jerk_min};
+  static constexpr Eigen::VectorXd L::*kUpper[5] = {&L::torque_max, &L::torque_rate_max, &L::velocity_max,
+                                                    &L::acceleration_max, &L::jerk_max};
   std::vector<std::size_t> columns;
   for (Eigen::Index i = 0; i < s.dof(); ++i) {
     for (const char* name : kColumns) {
@@ -125,10 +130,11 @@ MethodResult measure(const scenario::ManipulatorScenario& s, const io::Trace& t)
       recovering |= change.t > 0 && time >= change.t && time < change.t + kRecoveryWindow;
     }
     if (recovering) continue;
-    const scenario::JointLimits& limits = s.limits.at(time);
+    const scaling::JointLimits& limits = s.limits.at(time);
     for (std::size_t j = 0; j < static_cast<std::size_t>(s.dof()); ++j) {
       for (std::size_t c = 0; c < 5; ++c) {
-        const auto [lo, hi] = (limits.*kLimits[c])[j];
+        const double lo = (limits.*kLower[c])[static_cast<Eigen::Index>(j)];
+        const double hi = (limits.*kUpper[c])[static_cast<Eigen::Index>(j)];
         const double value = t.at(k, columns[j * 5 + c]);
         const double scale = std::max(std::abs(lo), std::abs(hi));
         out.excess[c] = std::max(out.excess[c], std::max(value - hi, lo - value) / scale);
@@ -182,7 +188,7 @@ TEST(TimeOptimality, BothMethodsAgainstTheOracleAndTheUniformSlowdown) {
     const bool bound_holds = initial_limits_are_widest(scaled);
 
     simulation::ControllerDynamics model(*scaled.model, scaled.controller);
-    const ToppraResult oracle = toppra(*scaled.path, model, simulation::to_scaling_limits(scaled.limits.at(0)), kOracleIntervals);
+    const ToppraResult oracle = toppra(*scaled.path, model, scaled.limits.at(0), kOracleIntervals);
     if (oracle.status != ToppraStatus::ok) {
       if (cyclic) {
         skipped.push_back(name + " (cyclic path; the oracle failed: " +

@@ -261,15 +261,15 @@ TEST(Toppra, RandomSplinesOnBothModels) {
   std::printf("random splines: largest excess at interval midpoints %.2e of a limit\n", worst_midpoint);
 }
 
-scaling::JointLimits to_vectors(const scenario::JointLimits& in) {
-  const auto n = static_cast<Eigen::Index>(in.velocity.size());
-  scaling::JointLimits out = unlimited(n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const auto k = static_cast<std::size_t>(j);
-    std::tie(out.velocity_min[j], out.velocity_max[j]) = in.velocity[k];
-    std::tie(out.acceleration_min[j], out.acceleration_max[j]) = in.acceleration[k];
-    std::tie(out.torque_min[j], out.torque_max[j]) = in.torque[k];
-  }
+// The scenario's velocity, acceleration and torque limits; no jerk or torque rate limit.
+scaling::JointLimits to_vectors(const scaling::JointLimits& in) {
+  scaling::JointLimits out = unlimited(in.velocity_min.size());
+  out.velocity_min = in.velocity_min;
+  out.velocity_max = in.velocity_max;
+  out.acceleration_min = in.acceleration_min;
+  out.acceleration_max = in.acceleration_max;
+  out.torque_min = in.torque_min;
+  out.torque_max = in.torque_max;
   return out;
 }
 

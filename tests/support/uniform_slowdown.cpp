@@ -34,7 +34,8 @@ scenario::ManipulatorScenario slowed_down(const scenario::ManipulatorScenario& s
 double limit_excess(const scenario::ManipulatorScenario& s, const io::Trace& trace, Tolerances tolerances) {
   struct Column {
     std::size_t index;
-    scenario::JointLimits::Intervals scenario::JointLimits::*limit;
+    Eigen::VectorXd scaling::JointLimits::*lower;
+    Eigen::VectorXd scaling::JointLimits::*upper;
     double tolerance;
   };
   std::vector<std::vector<Column>> joints(static_cast<std::size_t>(s.dof()));
@@ -42,18 +43,20 @@ double limit_excess(const scenario::ManipulatorScenario& s, const io::Trace& tra
     std::string suffix = ".";  // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "." + s
     suffix += std::to_string(j + 1);
     const auto column = [&](const char* name) { return trace.column_index(name + suffix); };
-    joints[j] = {{column("dq_des"), &scenario::JointLimits::velocity, tolerances.kinematic},
-                 {column("ddq_des"), &scenario::JointLimits::acceleration, tolerances.kinematic},
-                 {column("dddq_des"), &scenario::JointLimits::jerk, tolerances.kinematic},
-                 {column("tau"), &scenario::JointLimits::torque, tolerances.dynamic},
-                 {column("dtau"), &scenario::JointLimits::torque_rate, tolerances.dynamic}};
+    using L = scaling::JointLimits;
+    joints[j] = {{column("dq_des"), &L::velocity_min, &L::velocity_max, tolerances.kinematic},
+                 {column("ddq_des"), &L::acceleration_min, &L::acceleration_max, tolerances.kinematic},
+                 {column("dddq_des"), &L::jerk_min, &L::jerk_max, tolerances.kinematic},
+                 {column("tau"), &L::torque_min, &L::torque_max, tolerances.dynamic},
+                 {column("dtau"), &L::torque_rate_min, &L::torque_rate_max, tolerances.dynamic}};
   }
   double worst = -1;
   for (std::size_t k = 0; k < trace.row_count(); ++k) {
-    const scenario::JointLimits& limits = s.limits.at(trace.at(k, 0));
+    const scaling::JointLimits& limits = s.limits.at(trace.at(k, 0));
     for (std::size_t j = 0; j < joints.size(); ++j) {
       for (const Column& c : joints[j]) {
-        const auto [lo, hi] = (limits.*c.limit)[j];
+        const double lo = (limits.*c.lower)[static_cast<Eigen::Index>(j)];
+        const double hi = (limits.*c.upper)[static_cast<Eigen::Index>(j)];
         const double value = trace.at(k, c.index);
         const double scale = std::max(std::abs(lo), std::abs(hi));
         worst = std::max(worst, std::max(value - hi, lo - value) / scale - c.tolerance);
