@@ -15,6 +15,7 @@
 
 #include "io/input_error.hpp"
 #include "io/interrupt.hpp"
+#include "io/output_error.hpp"
 #include "io/trace_compare.hpp"
 #include "runner/check.hpp"
 #include "runner/figures.hpp"
@@ -234,7 +235,7 @@ int tss_main(int argc, char** argv) {
   } catch (const tss::io::InputError& error) {
     std::fprintf(stderr, "tss: error: %s\n", error.what());
     return kBadInput;
-  } catch (const tss::runner::OutputError& error) {
+  } catch (const tss::io::OutputError& error) {
     std::fprintf(stderr, "tss: error: %s\n", error.what());
     return kBadInput;
   }

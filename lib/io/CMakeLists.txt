@@ -1,2 +1,2 @@
-add_library(tss_io input_error.cpp atomic_file.cpp trace.cpp json.cpp trace_compare.cpp trace_sink.cpp csv_writer.cpp interrupt.cpp)
+add_library(tss_io input_error.cpp output_error.cpp atomic_file.cpp trace.cpp json.cpp trace_compare.cpp trace_sink.cpp csv_writer.cpp interrupt.cpp)
 tss_target_headers(tss_io)

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "io/output_error.hpp"
+
 namespace tss::io {
 
 namespace {
@@ -18,7 +20,7 @@ namespace {
 constexpr std::size_t kBufferBytes = 1 << 20;
 
 [[noreturn]] void fail(const std::filesystem::path& path, int error) {
-  throw std::runtime_error("cannot write " + path.string() + ": " + std::generic_category().message(error));
+  throw output_error("cannot write", path, error);
 }
 
 }  // namespace

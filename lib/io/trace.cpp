@@ -10,6 +10,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
+#include "io/output_error.hpp"
 #include "io/input_error.hpp"
 
 namespace tss::io {
@@ -69,7 +70,7 @@ void write_trace_csv(const Trace& trace, const std::filesystem::path& path, int 
     }
     std::fwrite(line.data(), 1, static_cast<std::size_t>(end - line.data()), out);
   }
-  if (std::ferror(out)) throw std::runtime_error("write failed on " + path.string());
+  if (std::ferror(out)) throw output_error("write failed on", path, errno);
   file.commit();
 }
 

@@ -8,6 +8,7 @@
 
 #include "io/input_error.hpp"
 #include "io/interrupt.hpp"
+#include "io/output_error.hpp"
 #include "render/progress_bar.hpp"
 #include "runner/run.hpp"
 #include "scenario/yaml_map.hpp"
@@ -33,7 +34,7 @@ CheckEntry check_one(const std::filesystem::path& file, const std::string& name,
   std::optional<ScenarioRun> run;
   try {
     run = run_scenario(file);
-  } catch (const OutputError&) {
+  } catch (const io::OutputError&) {
     throw;
   } catch (const io::Interrupted&) {
     throw;
@@ -47,11 +48,7 @@ CheckEntry check_one(const std::filesystem::path& file, const std::string& name,
   if (options.update) {
     const std::size_t every = std::max<std::size_t>(
         1, (run->trace.row_count() + options.max_golden_rows - 1) / options.max_golden_rows);
-    try {
-      io::write_trace_csv(io::decimate_rows(run->trace, every), golden_path, options.golden_digits);
-    } catch (const std::runtime_error& error) {
-      throw OutputError(error.what());
-    }
+    io::write_trace_csv(io::decimate_rows(run->trace, every), golden_path, options.golden_digits);
     entry.outcome = CheckEntry::Outcome::updated;
     return entry;
   }
@@ -129,7 +126,7 @@ std::vector<CheckEntry> check_goldens(const CheckOptions& options) {
     if (wanted.empty() || (names[i] && wanted.contains(*names[i]))) selected.push_back(i);
   }
 
-  if (options.update) std::filesystem::create_directories(options.golden_dir);
+  if (options.update) io::create_output_folder(options.golden_dir, options.golden_dir.string());
   render::ProgressBar progress("check", selected.size());  // drawn only on a terminal
   std::size_t done = 0;
   for (const std::size_t i : selected) {

@@ -15,6 +15,7 @@
 #include "filter/factory.hpp"
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
+#include "io/output_error.hpp"
 #include "render/png.hpp"
 #include "render/progress_bar.hpp"
 #include "render/trace_figures.hpp"
@@ -36,13 +37,7 @@ struct FigureJob {
   std::function<void(const fs::path& path)> write;  // makes and writes the file
 };
 
-void save_png(const render::Image& image, const fs::path& path) {
-  try {
-    render::write_png(image, path);
-  } catch (const std::runtime_error& error) {
-    throw OutputError(error.what());
-  }
-}
+void save_png(const render::Image& image, const fs::path& path) { render::write_png(image, path); }
 
 scenario::FilterScenario read_filter(const fs::path& file) {
   return scenario::read_filter_scenario(scenario::load_yaml_file(file), file);
@@ -247,11 +242,7 @@ std::vector<FigureJob> plan(const fs::path& scenarios_dir) {
     jobs.push_back({"timing", "timing.md", [test_case](const fs::path& out) {
                       const scenario::FilterScenario s = read_filter(test_case);
                       const std::string text = timing_markdown(s, measure_filter_timing(s));
-                      try {
-                        io::write_file_atomically(out, text);
-                      } catch (const std::runtime_error& error) {
-                        throw OutputError(error.what());
-                      }
+                      io::write_file_atomically(out, text);
                     }});
   }
   return jobs;
@@ -320,12 +311,7 @@ std::vector<fs::path> write_figures(const FiguresOptions& options) {
     jobs = std::move(chosen);
   }
 
-  std::error_code error;
-  fs::create_directories(options.output_dir, error);
-  if (error || !fs::is_directory(options.output_dir)) {
-    throw OutputError("cannot create output folder " + options.output_dir.string() + ": " +
-                      (error ? error.message() : "a file of that name exists"));
-  }
+  io::create_output_folder(options.output_dir, options.output_dir.string());
   std::vector<fs::path> written;
   render::ProgressBar progress("figures", jobs.size());
   for (const FigureJob& job : jobs) {

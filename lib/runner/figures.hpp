@@ -34,7 +34,7 @@ std::vector<std::string> figure_names(const std::filesystem::path& scenarios_dir
 
 // Writes the selected figures into output_dir (created if needed), each file atomically, with
 // a progress bar on stderr when it is a terminal; returns the files written. Throws
-// io::InputError for an unknown name or a bad scenario before writing anything, OutputError
+// io::InputError for an unknown name or a bad scenario before writing anything, io::OutputError
 // if the folder is unwritable.
 std::vector<std::filesystem::path> write_figures(const FiguresOptions& options);
 

@@ -10,7 +10,7 @@
 #include <cstring>
 #include <system_error>
 
-#include "runner/run.hpp"
+#include "io/output_error.hpp"
 
 namespace tss::runner {
 
@@ -39,16 +39,12 @@ bool is_run_output_name(const std::string& name) {
 }
 
 OutputFolder::OutputFolder(fs::path target) : target_(normalised(target)) {
-  if (target_ == target_.root_path()) throw OutputError("cannot use " + target_.string() + " as an output folder");
+  if (target_ == target_.root_path()) throw io::OutputError("cannot use " + target_.string() + " as an output folder");
   const std::string shown = target.string();
+  io::create_output_folder(target_.parent_path(), shown);
   std::error_code error;
-  fs::create_directories(target_.parent_path(), error);
-  if (error || !fs::is_directory(target_.parent_path())) {
-    throw OutputError("cannot create output folder " + shown + ": " +
-                      (error ? error.message() : "a file of that name exists"));
-  }
   if (fs::exists(fs::symlink_status(target_)) && !fs::is_directory(fs::symlink_status(target_))) {
-    throw OutputError("cannot create output folder " + shown + ": a file of that name exists");
+    throw io::OutputError("cannot create output folder " + shown + ": a file of that name exists");
   }
 
   // The lock, held until destruction. A lock file may be unlinked by its previous holder
@@ -58,7 +54,7 @@ OutputFolder::OutputFolder(fs::path target) : target_(normalised(target)) {
   for (int attempt = 0;; ++attempt) {
     lock_fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (lock_fd_ < 0) {
-      throw OutputError("cannot create output folder " + shown + ": cannot create the lock file " +
+      throw io::OutputError("cannot create output folder " + shown + ": cannot create the lock file " +
                         lock_path_.string() + ": " + reason(errno));
     }
     if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
@@ -70,10 +66,10 @@ OutputFolder::OutputFolder(fs::path target) : target_(normalised(target)) {
       if (flock_error == EWOULDBLOCK) {
         std::string pid = n > 0 ? std::string(holder, static_cast<std::size_t>(n)) : "unknown";
         while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
-        throw OutputError("output folder " + shown + " is in use by another tss run (pid " + pid + ", lock file " +
+        throw io::OutputError("output folder " + shown + " is in use by another tss run (pid " + pid + ", lock file " +
                           lock_path_.string() + "); wait for it or choose another folder");
       }
-      throw OutputError("cannot lock " + lock_path_.string() + ": " + reason(flock_error));
+      throw io::OutputError("cannot lock " + lock_path_.string() + ": " + reason(flock_error));
     }
     struct stat held {}, named {};
     if (::fstat(lock_fd_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
@@ -82,7 +78,7 @@ OutputFolder::OutputFolder(fs::path target) : target_(normalised(target)) {
     }
     ::close(lock_fd_);
     lock_fd_ = -1;
-    if (attempt == 100) throw OutputError("cannot lock " + lock_path_.string() + ": it keeps being replaced");
+    if (attempt == 100) throw io::OutputError("cannot lock " + lock_path_.string() + ": it keeps being replaced");
   }
   const std::string pid = std::to_string(::getpid()) + "\n";
   if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
@@ -90,7 +86,7 @@ OutputFolder::OutputFolder(fs::path target) : target_(normalised(target)) {
     ::unlink(lock_path_.c_str());
     ::close(lock_fd_);
     lock_fd_ = -1;
-    throw OutputError("cannot write the lock file " + lock_path_.string() + ": " + reason(write_error));
+    throw io::OutputError("cannot write the lock file " + lock_path_.string() + ": " + reason(write_error));
   }
 
   try {
@@ -98,7 +94,7 @@ OutputFolder::OutputFolder(fs::path target) : target_(normalised(target)) {
       for (const auto& entry : fs::directory_iterator(target_)) {
         const std::string name = entry.path().filename().string();
         if (!is_run_output_name(name) || !entry.is_regular_file()) {
-          throw OutputError("output folder " + shown + " holds '" + name +
+          throw io::OutputError("output folder " + shown + " holds '" + name +
                             "', which a run does not write; a run replaces the whole folder, so choose an "
                             "empty or new folder");
         }
@@ -108,7 +104,7 @@ OutputFolder::OutputFolder(fs::path target) : target_(normalised(target)) {
     staging_ += ".tmp-" + std::to_string(::getpid());
     fs::remove_all(staging_, error);  // left by a killed run that had our PID
     if (!fs::create_directory(staging_, error) || error) {
-      throw OutputError("cannot create output folder " + shown + ": " +
+      throw io::OutputError("cannot create output folder " + shown + ": " +
                         (error ? error.message() : std::string("cannot create ") + staging_.string()));
     }
   } catch (...) {
@@ -142,13 +138,13 @@ void OutputFolder::commit() {
     old += ".old-" + std::to_string(::getpid());
     fs::remove_all(old, error);
     fs::rename(target_, old, error);
-    if (error) throw OutputError("cannot replace " + target_.string() + ": " + error.message());
+    if (error) throw io::OutputError("cannot replace " + target_.string() + ": " + error.message());
   }
   fs::rename(staging_, target_, error);
   if (error) {
     std::error_code ignored;
     if (!old.empty()) fs::rename(old, target_, ignored);  // put the previous run back
-    throw OutputError("cannot move " + staging_.string() + " to " + target_.string() + ": " + error.message());
+    throw io::OutputError("cannot move " + staging_.string() + " to " + target_.string() + ": " + error.message());
   }
   committed_ = true;
   if (!old.empty()) fs::remove_all(old, error);

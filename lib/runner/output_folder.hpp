@@ -2,7 +2,7 @@
 // A run's output folder appears as one complete set of files or not at all, and one run at a
 // time writes it:
 // - a lock: DIR.lock beside the folder, held with flock(2) for the whole run and holding the
-//   holder's PID; a second run into DIR fails at once (OutputError naming the PID);
+//   holder's PID; a second run into DIR fails at once (io::OutputError naming the PID);
 // - everything is written into DIR.tmp-PID beside DIR, renamed to DIR by commit(); an
 //   existing DIR is renamed aside to DIR.old-PID first and removed after (the only moment
 //   without DIR is between the two renames);
@@ -18,7 +18,7 @@ namespace tss::runner {
 
 class OutputFolder {
  public:
-  // Throws OutputError if the folder cannot be made, is locked or holds other files.
+  // Throws io::OutputError if the folder cannot be made, is locked or holds other files.
   explicit OutputFolder(std::filesystem::path target);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
@@ -27,7 +27,7 @@ class OutputFolder {
   const std::filesystem::path& target() const { return target_; }
   // Where the files go until commit().
   const std::filesystem::path& staging() const { return staging_; }
-  // Moves the staging folder into place. Throws OutputError.
+  // Moves the staging folder into place. Throws io::OutputError.
   void commit();
 
   // Free bytes on the file system of the staging folder.

@@ -11,6 +11,7 @@
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/interrupt.hpp"
+#include "io/output_error.hpp"
 #include "io/trace_sink.hpp"
 #include "runner/filter_run.hpp"
 #include "runner/output_folder.hpp"
@@ -152,44 +153,36 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
   const double needed = static_cast<double>(loaded.samples) * static_cast<double>(loaded.columns) * kBytesPerNumber;
   const double free = folder.free_bytes();
   if (needed > free) {
-    throw OutputError("trace.csv needs about " + megabytes(needed) + " (" + std::to_string(loaded.samples) +
-                      " samples x " + std::to_string(loaded.columns) + " columns), but only " + megabytes(free) +
-                      " are free where " + dir.string() + " goes");
+    throw io::OutputError("trace.csv needs about " + megabytes(needed) + " (" + std::to_string(loaded.samples) +
+                          " samples x " + std::to_string(loaded.columns) + " columns), but only " +
+                          megabytes(free) + " are free where " + dir.string() + " goes");
   }
   RunReport report{loaded.name, dir, {}, {}};
   if (loaded.manipulator && !loaded.manipulator->model_note.empty()) {
     report.notes.push_back(loaded.manipulator->model_note);
   }
   const std::filesystem::path& staging = folder.staging();
-  try {
-    ScenarioRun run;
-    {
-      io::CsvTraceWriter csv(staging / "trace.csv", kTraceDigits);
-      io::EnvelopeTraceSink envelope;  // what the figures are drawn from: bounded whatever the duration
-      io::TeeTraceSink both({&csv, &envelope});
-      const bool figures = options.plots || options.video;
-      run = run_loaded(loaded, figures ? static_cast<io::TraceSink&>(both) : csv);
-      if (figures) {
-        run.trace = std::move(envelope.trace());
-        run.decimated = envelope.decimated();
-      }
+  ScenarioRun run;
+  {
+    io::CsvTraceWriter csv(staging / "trace.csv", kTraceDigits);
+    io::EnvelopeTraceSink envelope;  // what the figures are drawn from: bounded whatever the duration
+    io::TeeTraceSink both({&csv, &envelope});
+    const bool figures = options.plots || options.video;
+    run = run_loaded(loaded, figures ? static_cast<io::TraceSink&>(both) : csv);
+    if (figures) {
+      run.trace = std::move(envelope.trace());
+      run.decimated = envelope.decimated();
     }
-    report.files.push_back(dir / "trace.csv");
-    io::write_file_atomically(staging / "summary.json", run.summary_json);
-    report.files.push_back(dir / "summary.json");
-    if (options.plots) {
-      for (const auto& path : write_run_plots(run, file, staging)) report.files.push_back(dir / path.filename());
-    }
-    if (options.video) {
-      io::throw_if_interrupted();
-      report.files.push_back(dir / write_run_video(run, file, staging).filename());
-    }
-  } catch (const io::Interrupted&) {
-    throw;
-  } catch (const io::InputError&) {
-    throw;
-  } catch (const std::runtime_error& error) {
-    throw OutputError(error.what());
+  }
+  report.files.push_back(dir / "trace.csv");
+  io::write_file_atomically(staging / "summary.json", run.summary_json);
+  report.files.push_back(dir / "summary.json");
+  if (options.plots) {
+    for (const auto& path : write_run_plots(run, file, staging)) report.files.push_back(dir / path.filename());
+  }
+  if (options.video) {
+    io::throw_if_interrupted();
+    report.files.push_back(dir / write_run_video(run, file, staging).filename());
   }
   io::throw_if_interrupted();
   folder.commit();

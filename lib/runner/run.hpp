@@ -35,11 +35,6 @@ struct RunReport {
   std::vector<std::string> notes;            // what the run ignored (summary.json has them too)
 };
 
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // Loads and runs a scenario, the whole trace in memory (tss check, tests). Throws
 // io::InputError for a bad scenario.
 ScenarioRun run_scenario(const std::filesystem::path& scenario);
@@ -47,7 +42,7 @@ ScenarioRun run_scenario(const std::filesystem::path& scenario);
 // Loads the scenario, then runs it with trace.csv written as the rows are made, summary.json
 // and the figures into a staging folder that replaces the output folder at the end (see
 // OutputFolder: locked, complete or absent). Throws io::InputError before anything is written,
-// OutputError if the folder is unwritable, locked or the disk too small or full,
+// io::OutputError if the folder is unwritable, locked or the disk too small or full,
 // io::Interrupted on SIGINT/SIGTERM (nothing left behind).
 RunReport run_scenario_file(const std::filesystem::path& scenario, const RunOptions& options);
 

@@ -3,9 +3,11 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
+#include "io/output_error.hpp"
 #include "io/temp_dir.hpp"
 
 namespace tss::io {
@@ -77,14 +79,17 @@ TEST(AtomicFile, UnwritableDirectoryThrowsNamingTheTarget) {
   // (permission bits would not stop root, and these tests may run as root).
   const fs::path missing = dir.path() / "no" / "such" / "dir" / "out.csv";
   const fs::path under_file = dir.write("plain", "x") / "out.csv";
-  for (const fs::path& target : {missing, under_file}) {
+  const std::pair<fs::path, std::string> cases[] = {{missing, "No such file or directory"},
+                                                     {under_file, "Not a directory"}};
+  for (const auto& [target, reason] : cases) {
     try {
       AtomicFile file(target);
       ADD_FAILURE() << "opened " << target;
-    } catch (const std::runtime_error& error) {
+    } catch (const OutputError& error) {  // io's own error: the path and the system's reason
       EXPECT_NE(std::string(error.what()).find(target.string()), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find(reason), std::string::npos) << error.what();
     }
-    EXPECT_THROW(write_file_atomically(target, "x"), std::runtime_error);
+    EXPECT_THROW(write_file_atomically(target, "x"), OutputError);
   }
   EXPECT_EQ(entries(dir.path()), 1u);  // only "plain"
 }
