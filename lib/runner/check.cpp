@@ -29,11 +29,35 @@ std::optional<std::string> peek_name(const std::filesystem::path& file, std::str
   }
 }
 
-CheckEntry check_one(const std::filesystem::path& file, const std::string& name, const CheckOptions& options) {
+// A scenario read once, up front, or why it could not be.
+struct ReadScenario {
+  std::optional<LoadedScenario> loaded;
+  std::string error;
+};
+
+ReadScenario read_for_check(const std::filesystem::path& file) {
+  ReadScenario out;
+  try {
+    out.loaded.emplace(load_scenario(file));
+  } catch (const io::Interrupted&) {
+    throw;
+  } catch (const std::exception& error) {  // InputError, or anything else reading threw
+    out.error = error.what();
+  }
+  return out;
+}
+
+CheckEntry check_one(const std::filesystem::path& file, const std::string& name, const ReadScenario& read,
+                     const CheckOptions& options) {
   CheckEntry entry{file, name, CheckEntry::Outcome::same, {}};
+  if (!read.loaded) {
+    entry.outcome = CheckEntry::Outcome::invalid;
+    entry.report = read.error;
+    return entry;
+  }
   std::optional<ScenarioRun> run;
   try {
-    run = run_scenario(file);
+    run = run_scenario(*read.loaded);
   } catch (const io::OutputError&) {
     throw;
   } catch (const io::Interrupted&) {
@@ -101,13 +125,20 @@ std::vector<CheckEntry> check_goldens(const CheckOptions& options) {
                          "no scenario files (*.yaml) in this folder: nothing to check");
   }
 
-  // Names first (cheap): duplicates and unknown requested names are known before any run.
+  // Every scenario read once, first: duplicates and unknown requested names are known before any
+  // run. A file that does not read may still name itself.
   std::vector<CheckEntry> entries;
+  std::vector<ReadScenario> read(scenarios.size());
   std::vector<std::optional<std::string>> names(scenarios.size());
   std::map<std::string, std::vector<std::size_t>> files_of;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    std::string error;
-    names[i] = peek_name(scenarios[i], error);
+    read[i] = read_for_check(scenarios[i]);
+    if (read[i].loaded) {
+      names[i] = read[i].loaded->header().name;
+    } else {
+      std::string error;
+      names[i] = peek_name(scenarios[i], error);
+    }
     if (names[i]) files_of[*names[i]].push_back(i);
   }
   std::vector<std::string> unknown;
@@ -140,7 +171,7 @@ std::vector<CheckEntry> check_goldens(const CheckOptions& options) {
                          "same name as " + others + " (they would share " +
                              (options.golden_dir / (*names[i] + ".csv")).string() + ")"});
     } else {
-      entries.push_back(check_one(file, names[i].value_or(file.stem().string()), options));
+      entries.push_back(check_one(file, names[i].value_or(file.stem().string()), read[i], options));
     }
     progress.update(++done);
   }

@@ -37,21 +37,20 @@ struct FigureJob {
   std::function<void(const fs::path& path)> write;  // makes and writes the file
 };
 
-void save_png(const render::Image& image, const fs::path& path) { render::write_png(image, path); }
-
-scenario::FilterScenario read_filter(const fs::path& file) {
-  return scenario::read_filter_scenario(scenario::load_yaml_file(file), file);
+// A filter scenario, read once for every job that uses it.
+std::shared_ptr<const scenario::FilterScenario> read_filter(const fs::path& file) {
+  return std::make_shared<const scenario::FilterScenario>(
+      scenario::read_filter_scenario(scenario::load_yaml_file(file), file));
 }
 
 // A filter scenario's figure: its four panels for the given filters, at a page figure's size.
-void write_filter_figure(const fs::path& scenario_file, const std::vector<std::string>& filters,
+void write_filter_figure(const scenario::FilterScenario& s, const std::vector<std::string>& filters,
                          const std::string& jerk_title, const fs::path& out) {
-  const scenario::FilterScenario s = read_filter(scenario_file);
   const FilterRun run = run_filter_scenario(s);
   render::TraceColumns columns(run.trace);
   render::Figure figure = render::filter_run_figure(columns, filters);
   figure.panels.back().title = jerk_title;
-  save_png(render::render_figure(figure, 1200, 900, render::FigureStyle{.font_scale = 150}), out);
+  render::write_png(render::render_figure(figure, 1200, 900, render::FigureStyle{.font_scale = 150}), out);
 }
 
 // Two YAML documents equal except for the keys `name` and `scaling` of the root mapping.
@@ -86,11 +85,13 @@ bool same_nodes(const YAML::Node& a, const YAML::Node& b, bool root) {
   }
 }
 
+// A manipulator scenario, parsed once: its document (to find pairs) and the scenario read from it.
 struct ManipulatorFile {
-  fs::path file;
   YAML::Node document;
-  std::string name;
-  bool scaling = false;
+  std::shared_ptr<const LoadedScenario> loaded;
+  const scenario::ManipulatorScenario& scenario() const {
+    return std::get<scenario::ManipulatorScenario>(loaded->scenario);
+  }
 };
 
 std::vector<ManipulatorFile> manipulator_files(const fs::path& dir) {
@@ -98,9 +99,10 @@ std::vector<ManipulatorFile> manipulator_files(const fs::path& dir) {
   if (!fs::is_directory(dir)) return files;
   for (const fs::path& file : find_scenarios(dir)) {
     const scenario::YamlMap root = scenario::load_yaml_file(file);
-    if (root.text_or("kind", "") != "manipulator") continue;
-    files.push_back({file, YAML::LoadFile(file.string()),
-                     root.text_or("name", file.stem().string()), root.boolean_or("scaling", false)});
+    YAML::Node document = YAML::Clone(root.document());  // before reading: look-ups must not show in it
+    auto loaded = std::make_shared<const LoadedScenario>(load_scenario(root, file));
+    if (!std::holds_alternative<scenario::ManipulatorScenario>(loaded->scenario)) continue;
+    files.push_back({std::move(document), std::move(loaded)});
   }
   return files;
 }
@@ -114,10 +116,10 @@ struct ScalingPanels {
   render::Figure figure;
 };
 
-std::unique_ptr<ScalingPanels> scaling_panels(const fs::path& file, const std::string& label) {
+std::unique_ptr<ScalingPanels> scaling_panels(const ManipulatorFile& file, const std::string& label) {
   auto out = std::make_unique<ScalingPanels>();
-  out->run = run_scenario(file);
-  out->scenario = scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
+  out->run = run_scenario(*file.loaded);
+  out->scenario = file.scenario();
   out->columns = std::make_unique<ManipulatorColumns>(out->run.trace, out->scenario);
   ManipulatorColumns& c = *out->columns;
   const std::span<const double> t = c.t();
@@ -173,19 +175,17 @@ constexpr int kScalingColumnWidth = 950;
 constexpr int kScalingHeight = 1200;
 constexpr render::FigureStyle kScalingStyle{.font_scale = 100};
 
-void write_scaling_pair(const fs::path& unscaled, const fs::path& scaled, const fs::path& out) {
+void write_scaling_pair(const ManipulatorFile& unscaled, const ManipulatorFile& scaled, const fs::path& out) {
   const auto left = scaling_panels(unscaled, "without scaling");
   const auto right = scaling_panels(scaled, "with scaling");
   share_axes(left->figure, right->figure);
-  save_png(render_columns({left->figure, right->figure}, kScalingColumnWidth, kScalingHeight,
-                          kScalingStyle),
-           out);
+  render::write_png(
+      render_columns({left->figure, right->figure}, kScalingColumnWidth, kScalingHeight, kScalingStyle), out);
 }
 
-void write_scaling_single(const fs::path& file, bool scaling, const fs::path& out) {
-  const auto run = scaling_panels(file, scaling ? "with scaling" : "without scaling");
-  save_png(render_columns({run->figure}, kScalingColumnWidth, kScalingHeight, kScalingStyle),
-           out);
+void write_scaling_single(const ManipulatorFile& file, const fs::path& out) {
+  const auto run = scaling_panels(file, file.scenario().scaling ? "with scaling" : "without scaling");
+  render::write_png(render_columns({run->figure}, kScalingColumnWidth, kScalingHeight, kScalingStyle), out);
 }
 
 std::string without_suffix(const std::string& name, const std::string& suffix) {
@@ -201,28 +201,28 @@ std::vector<FigureJob> plan(const fs::path& scenarios_dir) {
   const fs::path table = scenarios_dir / "filter" / "table-1-1.yaml";
   const fs::path test_case = scenarios_dir / "filter" / "test-case.yaml";
   if (fs::exists(table)) {
-    jobs.push_back({"fig-1-16", "fig-1-16.png", [table](const fs::path& out) {
-                      write_filter_figure(table, {"zm2002", "proposed"}, "jerk d3x/dt3", out);
+    jobs.push_back({"fig-1-16", "fig-1-16.png", [s = read_filter(table)](const fs::path& out) {
+                      write_filter_figure(*s, {"zm2002", "proposed"}, "jerk d3x/dt3", out);
                     }});
   }
-  if (fs::exists(test_case)) {
-    jobs.push_back({"fig-1-17", "fig-1-17.png", [test_case](const fs::path& out) {
-                      write_filter_figure(test_case, {"proposed"}, "jerk u", out);
+  const auto test_case_scenario = fs::exists(test_case) ? read_filter(test_case) : nullptr;
+  if (test_case_scenario) {
+    jobs.push_back({"fig-1-17", "fig-1-17.png", [s = test_case_scenario](const fs::path& out) {
+                      write_filter_figure(*s, {"proposed"}, "jerk u", out);
                     }});
   }
 
   const std::vector<ManipulatorFile> files = manipulator_files(scenarios_dir / "manipulator");
   std::vector<bool> paired(files.size(), false);
   for (std::size_t a = 0; a < files.size(); ++a) {
-    if (files[a].scaling) continue;
+    if (files[a].scenario().scaling) continue;
     for (std::size_t b = 0; b < files.size(); ++b) {
-      if (paired[b] || !files[b].scaling || !same_nodes(files[a].document, files[b].document, true)) {
+      if (paired[b] || !files[b].scenario().scaling || !same_nodes(files[a].document, files[b].document, true)) {
         continue;
       }
       paired[a] = paired[b] = true;
-      const std::string name = "fig-2-" + without_suffix(files[a].name, "-noscale");
-      jobs.push_back({name, name + ".png", [unscaled = files[a].file, scaled = files[b].file](
-                                               const fs::path& out) {
+      const std::string name = "fig-2-" + without_suffix(files[a].scenario().header.name, "-noscale");
+      jobs.push_back({name, name + ".png", [unscaled = files[a], scaled = files[b]](const fs::path& out) {
                         write_scaling_pair(unscaled, scaled, out);
                       }});
       break;
@@ -231,17 +231,13 @@ std::vector<FigureJob> plan(const fs::path& scenarios_dir) {
   // Without any pair, ch.2 still gets a figure: each manipulator scenario alone.
   const bool any_pair = std::find(paired.begin(), paired.end(), true) != paired.end();
   for (std::size_t i = 0; i < files.size() && !any_pair; ++i) {
-    const std::string name = "fig-2-" + files[i].name;
-    jobs.push_back({name, name + ".png", [file = files[i].file, scaling = files[i].scaling](
-                                             const fs::path& out) {
-                      write_scaling_single(file, scaling, out);
-                    }});
+    const std::string name = "fig-2-" + files[i].scenario().header.name;
+    jobs.push_back({name, name + ".png", [file = files[i]](const fs::path& out) { write_scaling_single(file, out); }});
   }
 
-  if (fs::exists(test_case)) {
-    jobs.push_back({"timing", "timing.md", [test_case](const fs::path& out) {
-                      const scenario::FilterScenario s = read_filter(test_case);
-                      const std::string text = timing_markdown(s, measure_filter_timing(s));
+  if (test_case_scenario) {
+    jobs.push_back({"timing", "timing.md", [s = test_case_scenario](const fs::path& out) {
+                      const std::string text = timing_markdown(*s, measure_filter_timing(*s));
                       io::write_file_atomically(out, text);
                     }});
   }

@@ -29,15 +29,6 @@ namespace {
 // trace.csv's numbers: the shortest text that reads back as the same double (std::to_chars).
 constexpr int kTraceDigits = 0;
 
-// The kinds of scenario this build runs, and how to read the kind key.
-std::string read_kind(const scenario::YamlMap& root) {
-  const std::string kind = root.text("kind");
-  if (kind != "filter" && kind != "manipulator") {
-    root.fail("kind", "expected 'filter' or 'manipulator', found '" + kind + "'");
-  }
-  return kind;
-}
-
 // A trace streams to disk as it is made, so memory does not bound it; its size on disk does:
 // at most 1e9 numbers (samples x columns), about 24 GB of trace.csv, refused before the run.
 constexpr double kMaxTraceNumbers = 1e9;
@@ -78,49 +69,21 @@ bool on_path(const std::string& program) {
   }
 }
 
-// A scenario read and checked, not yet run.
-struct LoadedScenario {
-  std::string kind;
-  std::string name;
-  long samples = 0;
-  std::size_t columns = 0;
-  std::optional<scenario::FilterScenario> filter;
-  std::optional<scenario::ManipulatorScenario> manipulator;
-};
-
-LoadedScenario load_scenario(const std::filesystem::path& file) {
-  const scenario::YamlMap root = scenario::load_yaml_file(file);
-  LoadedScenario out;
-  out.kind = read_kind(root);
-  scenario::Header header;
-  if (out.kind == "manipulator") {
-    out.manipulator.emplace(scenario::read_manipulator_scenario(root, file));
-    header = out.manipulator->header;
-    out.columns = manipulator_columns(*out.manipulator);
-  } else {
-    out.filter.emplace(scenario::read_filter_scenario(root, file));
-    header = out.filter->header;
-    out.columns = filter_trace_columns(*out.filter).size();
-  }
-  require_trace_fits(root, header, out.columns);
-  out.name = header.name;
-  out.samples = header.sample_count();
-  return out;
-}
-
 // Runs it, the rows going to sink; ScenarioRun::trace is left empty.
 ScenarioRun run_loaded(const LoadedScenario& loaded, io::TraceSink& sink) {
-  ScenarioRun out{loaded.kind, loaded.name, {}, {}};
+  ScenarioRun out{loaded.header().name, {}, {}};
   out.samples = loaded.samples;
-  if (loaded.manipulator) {
-    const scenario::ManipulatorScenario& s = *loaded.manipulator;
-    const simulation::ManipulatorRunResult run =
-        simulation::run_manipulator(s, s.scaling ? simulation::make_trajectory_scaling(s) : nullptr, sink);
-    out.summary_json = simulation::manipulator_summary_json(run.summary);
-  } else {
-    const FilterRun run = run_filter_scenario(*loaded.filter, sink);
-    out.summary_json = filter_summary_json(*loaded.filter, run);
-  }
+  out.summary_json = std::visit(
+      scenario::Overloaded{
+          [&](const scenario::FilterScenario& s) {
+            return filter_summary_json(s, run_filter_scenario(s, sink));
+          },
+          [&](const scenario::ManipulatorScenario& s) {
+            const simulation::ManipulatorRunResult run =
+                simulation::run_manipulator(s, s.scaling ? simulation::make_trajectory_scaling(s) : nullptr, sink);
+            return simulation::manipulator_summary_json(run.summary);
+          }},
+      loaded.scenario);
   return out;
 }
 
@@ -132,8 +95,27 @@ std::string megabytes(double bytes) {
 
 }  // namespace
 
-ScenarioRun run_scenario(const std::filesystem::path& file) {
-  const LoadedScenario loaded = load_scenario(file);
+LoadedScenario load_scenario(const std::filesystem::path& file) {
+  return load_scenario(scenario::load_yaml_file(file), file);
+}
+
+LoadedScenario load_scenario(const scenario::YamlMap& root, const std::filesystem::path& file) {
+  LoadedScenario out{scenario::read_scenario(root, file)};
+  out.columns = std::visit(scenario::Overloaded{[](const scenario::FilterScenario& s) {
+                                                  return filter_trace_columns(s).size();
+                                                },
+                                                [](const scenario::ManipulatorScenario& s) {
+                                                  return manipulator_columns(s);
+                                                }},
+                           out.scenario);
+  require_trace_fits(root, out.header(), out.columns);
+  out.samples = out.header().sample_count();
+  return out;
+}
+
+ScenarioRun run_scenario(const std::filesystem::path& file) { return run_scenario(load_scenario(file)); }
+
+ScenarioRun run_scenario(const LoadedScenario& loaded) {
   io::MemoryTraceSink sink;
   ScenarioRun run = run_loaded(loaded, sink);
   run.trace = std::move(sink.trace());
@@ -148,7 +130,7 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
   }
   const LoadedScenario loaded = load_scenario(file);
   const std::filesystem::path dir =
-      options.output_dir.empty() ? std::filesystem::path("results") / "runs" / loaded.name : options.output_dir;
+      options.output_dir.empty() ? std::filesystem::path("results") / "runs" / loaded.header().name : options.output_dir;
   OutputFolder folder(dir);  // locked; files go to its staging folder until commit()
   const double needed = static_cast<double>(loaded.samples) * static_cast<double>(loaded.columns) * kBytesPerNumber;
   const double free = folder.free_bytes();
@@ -157,9 +139,9 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
                           " samples x " + std::to_string(loaded.columns) + " columns), but only " +
                           megabytes(free) + " are free where " + dir.string() + " goes");
   }
-  RunReport report{loaded.name, dir, {}, {}};
-  if (loaded.manipulator && !loaded.manipulator->model_note.empty()) {
-    report.notes.push_back(loaded.manipulator->model_note);
+  RunReport report{loaded.header().name, dir, {}, {}};
+  if (const auto* m = std::get_if<scenario::ManipulatorScenario>(&loaded.scenario); m && !m->model_note.empty()) {
+    report.notes.push_back(m->model_note);
   }
   const std::filesystem::path& staging = folder.staging();
   ScenarioRun run;
@@ -178,11 +160,11 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
   io::write_file_atomically(staging / "summary.json", run.summary_json);
   report.files.push_back(dir / "summary.json");
   if (options.plots) {
-    for (const auto& path : write_run_plots(run, file, staging)) report.files.push_back(dir / path.filename());
+    for (const auto& path : write_run_plots(run, loaded.scenario, staging)) report.files.push_back(dir / path.filename());
   }
   if (options.video) {
     io::throw_if_interrupted();
-    report.files.push_back(dir / write_run_video(run, file, staging).filename());
+    report.files.push_back(dir / write_run_video(run, loaded.scenario, staging).filename());
   }
   io::throw_if_interrupted();
   folder.commit();
@@ -191,7 +173,7 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
 
 std::string validate_scenario_file(const std::filesystem::path& file) {
   const LoadedScenario loaded = load_scenario(file);
-  return loaded.kind + " " + loaded.name + ": " + std::to_string(loaded.samples) + " samples";
+  return loaded.header().kind + " " + loaded.header().name + ": " + std::to_string(loaded.samples) + " samples";
 }
 
 }  // namespace tss::runner

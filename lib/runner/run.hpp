@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/trace.hpp"
+#include "scenario/scenario.hpp"
 
 namespace tss::runner {
 
@@ -20,7 +21,6 @@ struct RunOptions {
 // What a run produced. run_scenario holds the whole trace; tss run streams it to trace.csv
 // and keeps only what the figures need (a min/max envelope, decimated when long).
 struct ScenarioRun {
-  std::string kind;
   std::string name;
   io::Trace trace;
   std::string summary_json;
@@ -35,9 +35,22 @@ struct RunReport {
   std::vector<std::string> notes;            // what the run ignored (summary.json has them too)
 };
 
-// Loads and runs a scenario, the whole trace in memory (tss check, tests). Throws
-// io::InputError for a bad scenario.
-ScenarioRun run_scenario(const std::filesystem::path& scenario);
+// A scenario file read and checked once (its kind's reader, and the trace size limit), not
+// yet run. Running, plotting, checking and the figures all take it; none reads the file again.
+struct LoadedScenario {
+  scenario::Scenario scenario;
+  long samples = 0;
+  std::size_t columns = 0;  // of its trace
+  const scenario::Header& header() const { return scenario::header_of(scenario); }
+};
+
+// Throws io::InputError for a bad scenario. root: the file, already loaded.
+LoadedScenario load_scenario(const std::filesystem::path& scenario);
+LoadedScenario load_scenario(const scenario::YamlMap& root, const std::filesystem::path& scenario);
+
+// Runs a scenario, the whole trace in memory (tss check, tss figures, tests).
+ScenarioRun run_scenario(const LoadedScenario& scenario);
+ScenarioRun run_scenario(const std::filesystem::path& scenario);  // load_scenario, then run
 
 // Loads the scenario, then runs it with trace.csv written as the rows are made, summary.json
 // and the figures into a staging folder that replaces the output folder at the end (see

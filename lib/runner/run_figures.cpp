@@ -45,9 +45,6 @@ std::pair<const Eigen::VectorXd&, const Eigen::VectorXd&> intervals(const scalin
 
 std::size_t index(JointQuantity quantity) { return static_cast<std::size_t>(quantity); }
 
-scenario::ManipulatorScenario read_manipulator(const std::filesystem::path& file) {
-  return scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
-}
 
 const render::Colour kUpper = render::lighten(render::palette(3), 0.3f);
 const render::Colour kLower = render::lighten(render::palette(4), 0.3f);
@@ -285,72 +282,73 @@ render::Image render_columns(const std::vector<render::Figure>& figures, int col
   return out;
 }
 
-std::vector<std::filesystem::path> write_run_plots(const ScenarioRun& run,
-                                                   const std::filesystem::path& scenario,
+std::vector<std::filesystem::path> write_run_plots(const ScenarioRun& run, const scenario::Scenario& scenario,
                                                    const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> written;
-  if (run.kind == "filter") {
+  const auto filter_plots = [&](const scenario::FilterScenario&) {
     render::TraceColumns columns(run.trace);
     write_png(render::render_figure(render::filter_run_figure(columns), kPlotWidth, kPlotHeight,
                                     kPlotStyle),
               dir / "filter.png", written);
-    return written;
-  }
-  const scenario::ManipulatorScenario s = read_manipulator(scenario);
-  ManipulatorColumns columns(run.trace, s, run.decimated);
-  write_png(render::render_figure(parameter_figure(columns.trace()), kPlotWidth, kPlotHeight,
-                                  kPlotStyle),
-            dir / "parameter.png", written);
-  io::throw_if_interrupted();
-  // One column per quantity, one row per joint; tall enough for every joint's panel.
-  const int height = std::max(kPlotHeight, 250 * static_cast<int>(columns.joints()));
-  const render::FigureStyle style{.font_scale = 100};
-  write_png(render_columns({joint_figure(columns, JointQuantity::velocity),
-                            joint_figure(columns, JointQuantity::acceleration),
-                            joint_figure(columns, JointQuantity::jerk)},
-                           600, height, style),
-            dir / "joints.png", written);
-  io::throw_if_interrupted();
-  write_png(render_columns({joint_figure(columns, JointQuantity::torque),
-                            joint_figure(columns, JointQuantity::torque_rate)},
-                           700, height, style),
-            dir / "torques.png", written);
+  };
+  const auto manipulator_plots = [&](const scenario::ManipulatorScenario& s) {
+    ManipulatorColumns columns(run.trace, s, run.decimated);
+    write_png(render::render_figure(parameter_figure(columns.trace()), kPlotWidth, kPlotHeight,
+                                    kPlotStyle),
+              dir / "parameter.png", written);
+    io::throw_if_interrupted();
+    // One column per quantity, one row per joint; tall enough for every joint's panel.
+    const int height = std::max(kPlotHeight, 250 * static_cast<int>(columns.joints()));
+    const render::FigureStyle style{.font_scale = 100};
+    write_png(render_columns({joint_figure(columns, JointQuantity::velocity),
+                              joint_figure(columns, JointQuantity::acceleration),
+                              joint_figure(columns, JointQuantity::jerk)},
+                             600, height, style),
+              dir / "joints.png", written);
+    io::throw_if_interrupted();
+    write_png(render_columns({joint_figure(columns, JointQuantity::torque),
+                              joint_figure(columns, JointQuantity::torque_rate)},
+                             700, height, style),
+              dir / "torques.png", written);
+  };
+  std::visit(scenario::Overloaded{filter_plots, manipulator_plots}, scenario);
   return written;
 }
 
-std::filesystem::path write_run_video(const ScenarioRun& run, const std::filesystem::path& scenario,
+std::filesystem::path write_run_video(const ScenarioRun& run, const scenario::Scenario& scenario,
                                       const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / "video.mp4";
   const double duration =
       run.trace.row_count() == 0 ? 0.0 : run.trace.at(run.trace.row_count() - 1, 0);
-  if (run.kind == "filter") {
+  const auto filter_video = [&](const scenario::FilterScenario&) {
     render::TraceColumns columns(run.trace);
     const render::FigureVideoSettings settings;
     render::write_figure_video(path, render::filter_run_figure(columns), duration, settings);
-    return path;
-  }
-  const scenario::ManipulatorScenario s = read_manipulator(scenario);
-  ManipulatorColumns columns(run.trace, s, run.decimated);
-  const std::vector<double> plus_one(run.trace.row_count(), 1.0);
-  const std::vector<double> minus_one(run.trace.row_count(), -1.0);
-  const render::Figure figure = manipulator_video_figure(columns, plus_one, minus_one);
-  // qpos of each joint at t: the sample at or just before t (samples are T apart).
-  const std::span<const double> t = columns.t();
-  std::vector<std::span<const double>> q;
-  for (long j = 0; j < columns.joints(); ++j) q.push_back(columns.trace()[col::of_joint(col::q, j + 1)]);
-  const mjModel& model = *s.model;
-  render::RunVideoSettings settings;
-  settings.camera = motion_camera(model, q);
-  render::write_run_video(path, model, figure, duration,
-                          [&](double time, mjData& data) {
-                            const auto after = std::upper_bound(t.begin(), t.end(), time + 1e-9);
-                            const auto k = static_cast<std::size_t>(
-                                std::max<std::ptrdiff_t>(0, after - t.begin() - 1));
-                            for (std::size_t j = 0; j < q.size(); ++j) {
-                              data.qpos[model.jnt_qposadr[j]] = q[j][k];
-                            }
-                          },
-                          settings);
+  };
+  const auto manipulator_video = [&](const scenario::ManipulatorScenario& s) {
+    ManipulatorColumns columns(run.trace, s, run.decimated);
+    const std::vector<double> plus_one(run.trace.row_count(), 1.0);
+    const std::vector<double> minus_one(run.trace.row_count(), -1.0);
+    const render::Figure figure = manipulator_video_figure(columns, plus_one, minus_one);
+    // qpos of each joint at t: the sample at or just before t (samples are T apart).
+    const std::span<const double> t = columns.t();
+    std::vector<std::span<const double>> q;
+    for (long j = 0; j < columns.joints(); ++j) q.push_back(columns.trace()[col::of_joint(col::q, j + 1)]);
+    const mjModel& model = *s.model;
+    render::RunVideoSettings settings;
+    settings.camera = motion_camera(model, q);
+    render::write_run_video(path, model, figure, duration,
+                            [&](double time, mjData& data) {
+                              const auto after = std::upper_bound(t.begin(), t.end(), time + 1e-9);
+                              const auto k = static_cast<std::size_t>(
+                                  std::max<std::ptrdiff_t>(0, after - t.begin() - 1));
+                              for (std::size_t j = 0; j < q.size(); ++j) {
+                                data.qpos[model.jnt_qposadr[j]] = q[j][k];
+                              }
+                            },
+                            settings);
+  };
+  std::visit(scenario::Overloaded{filter_video, manipulator_video}, scenario);
   return path;
 }
 

@@ -10,7 +10,7 @@
 // torques.png (tau against the torque limits, dtau against the torque-rate limits);
 // video.mp4, the arm posed from the q.i columns (camera framing the whole motion) beside du/dt
 // against R-, R+ and the joint torques mapped into their limits, growing over time.
-// The limits in force come from re-reading the scenario file (limits.at(t)).
+// The limits in force come from the scenario the run was made from (limits.at(t)).
 
 #include <filesystem>
 #include <map>
@@ -31,14 +31,13 @@ namespace tss::runner {
 // Writes the PNG figures of run into dir (each atomically); returns them in order. run.trace
 // may be a decimated envelope (run.decimated): figures are drawn at about 1000 points per line
 // anyway, and the envelope keeps every peak.
-// scenario is the file run was made from. Throws std::runtime_error if a file cannot be written.
-std::vector<std::filesystem::path> write_run_plots(const ScenarioRun& run,
-                                                   const std::filesystem::path& scenario,
+// scenario is the one run was made from. Throws io::OutputError if a file cannot be written.
+std::vector<std::filesystem::path> write_run_plots(const ScenarioRun& run, const scenario::Scenario& scenario,
                                                    const std::filesystem::path& dir);
 
 // Writes dir/video.mp4 (atomically) at 30 frames per second over the run's duration, with a
 // progress bar on stderr when it is a terminal; returns its path.
-std::filesystem::path write_run_video(const ScenarioRun& run, const std::filesystem::path& scenario,
+std::filesystem::path write_run_video(const ScenarioRun& run, const scenario::Scenario& scenario,
                                       const std::filesystem::path& dir);
 
 // The joint quantities of a manipulator trace that have limits.

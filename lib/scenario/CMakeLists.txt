@@ -1,4 +1,4 @@
-add_library(tss_scenario yaml_map.cpp common.cpp filter_scenario.cpp manipulator_scenario.cpp)
+add_library(tss_scenario yaml_map.cpp common.cpp filter_scenario.cpp manipulator_scenario.cpp scenario.cpp)
 tss_target_headers(tss_scenario)
 # The settings of the other modules are plain data (INTERFACE targets); the joint limits are
 # read into the TSS's own scaling::JointLimits and checked as the TSS will (tss_scaling).

@@ -44,6 +44,8 @@ class YamlMap {
   io::SourceLocation location(const std::string& key) const;
   std::string key_path(const std::string& key) const;
   const std::string& file() const { return file_; }
+  // The mapping itself, for callers that compare whole documents (reading does not change it).
+  const YAML::Node& document() const { return node_; }
   const std::string& path() const { return path_; }
 
   // Throws naming the first key that was never read.

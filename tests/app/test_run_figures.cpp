@@ -239,8 +239,9 @@ TEST_F(RunFiguresTest, PlotsOnlyWhenAsked) {
 
 TEST_F(RunFiguresTest, JointColumnsHoldTheBackwardDifferenceJerkAndTheLimitsInForce) {
   const fs::path file = write("m.yaml", manipulator("arm"));
-  const tss::runner::ScenarioRun run = tss::runner::run_scenario(file);
-  const auto scenario = tss::scenario::read_manipulator_scenario(tss::scenario::load_yaml_file(file), file);
+  const tss::runner::LoadedScenario loaded = tss::runner::load_scenario(file);
+  const tss::runner::ScenarioRun run = tss::runner::run_scenario(loaded);
+  const auto& scenario = std::get<tss::scenario::ManipulatorScenario>(loaded.scenario);
   tss::runner::ManipulatorColumns columns(run.trace, scenario);
   using tss::runner::JointQuantity;
   const auto t = columns.t();
