@@ -36,6 +36,7 @@ struct Worst {
 
 void check_run(const scenario::ManipulatorScenario& s, const io::Trace& t, Worst& w) {
   const Eigen::Index n = s.dof();
+  const scaling::JointLimits& limits = s.limits.at(0);
   const auto col = [&](const std::string& name) { return t.column_index(name); };
   const std::size_t u = col("u"), u_d = col("u_d"), du = col("du"), jerk = col("dddu");
   double torque = 0;
@@ -43,15 +44,16 @@ void check_run(const scenario::ManipulatorScenario& s, const io::Trace& t, Worst
   int last_sign = 0;
   for (std::size_t k = 0; k < t.row_count(); ++k) {
     for (Eigen::Index i = 0; i < n; ++i) {
-      const auto j = static_cast<std::size_t>(i);
       const std::string joint = "." + std::to_string(i + 1);
-      const auto excess = [&](const std::string& column, const std::pair<double, double>& limit) {
+      const auto excess = [&](const std::string& column, double lower, double upper) {
         const double v = t.at(k, col(column + joint));
-        return std::max(v - limit.second, limit.first - v) / std::max(std::abs(limit.first), std::abs(limit.second));
+        return std::max(v - upper, lower - v) / std::max(std::abs(lower), std::abs(upper));
       };
-      w.kinematic = std::max({w.kinematic, excess("dq_des", s.limits.velocity[j]),
-                              excess("ddq_des", s.limits.acceleration[j]), excess("dddq_des", s.limits.jerk[j])});
-      torque = std::max({torque, excess("tau", s.limits.torque[j]), excess("dtau", s.limits.torque_rate[j])});
+      w.kinematic = std::max({w.kinematic, excess("dq_des", limits.velocity_min[i], limits.velocity_max[i]),
+                              excess("ddq_des", limits.acceleration_min[i], limits.acceleration_max[i]),
+                              excess("dddq_des", limits.jerk_min[i], limits.jerk_max[i])});
+      torque = std::max({torque, excess("tau", limits.torque_min[i], limits.torque_max[i]),
+                         excess("dtau", limits.torque_rate_min[i], limits.torque_rate_max[i])});
     }
     const auto b = [&](const char* name) { return t.at(k, col(name)); };
     if (!(b("du_min") <= 0 && b("du_max") >= 0 && b("ddu_min") < 0 && b("ddu_max") >= 0 && b("dddu_min") < 0 &&
@@ -109,7 +111,8 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
     s.time_law = std::make_shared<path::QuinticRestToRest>(s.path->length(), travel, 0.1);
     s.header.duration = 0.1 + 3 * travel + 1.5;
     s.initial = waypoints.front();
-    s.limit_changes.clear();
+    s.limits = {};  // the limits at t = 0 throughout: no limit changes
+    s.limits.add(0.0, base.limits.at(0));
     s.scaling_settings.method = ScalingMethod::profile;
     s.sensor.seed = random();
     const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
