@@ -8,6 +8,7 @@
 
 #include "io/input_error.hpp"
 #include "io/interrupt.hpp"
+#include "io/output_error.hpp"
 #include "render/progress_bar.hpp"
 #include "runner/run.hpp"
 #include "scenario/yaml_map.hpp"
@@ -28,12 +29,36 @@ std::optional<std::string> peek_name(const std::filesystem::path& file, std::str
   }
 }
 
-CheckEntry check_one(const std::filesystem::path& file, const std::string& name, const CheckOptions& options) {
+// A scenario read once, up front, or why it could not be.
+struct ReadScenario {
+  std::optional<LoadedScenario> loaded;
+  std::string error;
+};
+
+ReadScenario read_for_check(const std::filesystem::path& file) {
+  ReadScenario out;
+  try {
+    out.loaded.emplace(load_scenario(file));
+  } catch (const io::Interrupted&) {
+    throw;
+  } catch (const std::exception& error) {  // InputError, or anything else reading threw
+    out.error = error.what();
+  }
+  return out;
+}
+
+CheckEntry check_one(const std::filesystem::path& file, const std::string& name, const ReadScenario& read,
+                     const CheckOptions& options) {
   CheckEntry entry{file, name, CheckEntry::Outcome::same, {}};
+  if (!read.loaded) {
+    entry.outcome = CheckEntry::Outcome::invalid;
+    entry.report = read.error;
+    return entry;
+  }
   std::optional<ScenarioRun> run;
   try {
-    run = run_scenario(file);
-  } catch (const OutputError&) {
+    run = run_scenario(*read.loaded);
+  } catch (const io::OutputError&) {
     throw;
   } catch (const io::Interrupted&) {
     throw;
@@ -47,11 +72,7 @@ CheckEntry check_one(const std::filesystem::path& file, const std::string& name,
   if (options.update) {
     const std::size_t every = std::max<std::size_t>(
         1, (run->trace.row_count() + options.max_golden_rows - 1) / options.max_golden_rows);
-    try {
-      io::write_trace_csv(io::decimate_rows(run->trace, every), golden_path, options.golden_digits);
-    } catch (const std::runtime_error& error) {
-      throw OutputError(error.what());
-    }
+    io::write_trace_csv(io::decimate_rows(run->trace, every), golden_path, options.golden_digits);
     entry.outcome = CheckEntry::Outcome::updated;
     return entry;
   }
@@ -104,13 +125,20 @@ std::vector<CheckEntry> check_goldens(const CheckOptions& options) {
                          "no scenario files (*.yaml) in this folder: nothing to check");
   }
 
-  // Names first (cheap): duplicates and unknown requested names are known before any run.
+  // Every scenario read once, first: duplicates and unknown requested names are known before any
+  // run. A file that does not read may still name itself.
   std::vector<CheckEntry> entries;
+  std::vector<ReadScenario> read(scenarios.size());
   std::vector<std::optional<std::string>> names(scenarios.size());
   std::map<std::string, std::vector<std::size_t>> files_of;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    std::string error;
-    names[i] = peek_name(scenarios[i], error);
+    read[i] = read_for_check(scenarios[i]);
+    if (read[i].loaded) {
+      names[i] = read[i].loaded->header().name;
+    } else {
+      std::string error;
+      names[i] = peek_name(scenarios[i], error);
+    }
     if (names[i]) files_of[*names[i]].push_back(i);
   }
   std::vector<std::string> unknown;
@@ -129,7 +157,7 @@ std::vector<CheckEntry> check_goldens(const CheckOptions& options) {
     if (wanted.empty() || (names[i] && wanted.contains(*names[i]))) selected.push_back(i);
   }
 
-  if (options.update) std::filesystem::create_directories(options.golden_dir);
+  if (options.update) io::create_output_folder(options.golden_dir, options.golden_dir.string());
   render::ProgressBar progress("check", selected.size());  // drawn only on a terminal
   std::size_t done = 0;
   for (const std::size_t i : selected) {
@@ -143,7 +171,7 @@ std::vector<CheckEntry> check_goldens(const CheckOptions& options) {
                          "same name as " + others + " (they would share " +
                              (options.golden_dir / (*names[i] + ".csv")).string() + ")"});
     } else {
-      entries.push_back(check_one(file, names[i].value_or(file.stem().string()), options));
+      entries.push_back(check_one(file, names[i].value_or(file.stem().string()), read[i], options));
     }
     progress.update(++done);
   }

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "io/interrupt.hpp"
+#include "io/trace_columns.hpp"
 #include "mujoco_model/mujoco_ptr.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/png.hpp"
@@ -14,6 +15,8 @@
 #include "scenario/yaml_map.hpp"
 
 namespace tss::runner {
+
+namespace col = io::trace_columns;
 
 namespace {
 
@@ -27,23 +30,21 @@ constexpr int kPlotWidth = 1200;
 constexpr int kPlotHeight = 900;
 constexpr render::FigureStyle kPlotStyle{.font_scale = 150};
 
-const scenario::JointLimits::Intervals& intervals(const scenario::JointLimits& limits,
-                                                  JointQuantity quantity) {
+// The lower and upper limits on quantity, per joint.
+std::pair<const Eigen::VectorXd&, const Eigen::VectorXd&> intervals(const scaling::JointLimits& limits,
+                                                                    JointQuantity quantity) {
   switch (quantity) {
-    case JointQuantity::velocity: return limits.velocity;
-    case JointQuantity::acceleration: return limits.acceleration;
-    case JointQuantity::jerk: return limits.jerk;
-    case JointQuantity::torque: return limits.torque;
+    case JointQuantity::velocity: return {limits.velocity_min, limits.velocity_max};
+    case JointQuantity::acceleration: return {limits.acceleration_min, limits.acceleration_max};
+    case JointQuantity::jerk: return {limits.jerk_min, limits.jerk_max};
+    case JointQuantity::torque: return {limits.torque_min, limits.torque_max};
     case JointQuantity::torque_rate: break;
   }
-  return limits.torque_rate;
+  return {limits.torque_rate_min, limits.torque_rate_max};
 }
 
 std::size_t index(JointQuantity quantity) { return static_cast<std::size_t>(quantity); }
 
-scenario::ManipulatorScenario read_manipulator(const std::filesystem::path& file) {
-  return scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
-}
 
 const render::Colour kUpper = render::lighten(render::palette(3), 0.3f);
 const render::Colour kLower = render::lighten(render::palette(4), 0.3f);
@@ -55,8 +56,8 @@ render::Panel joint_panel(ManipulatorColumns& columns, JointQuantity quantity, l
   render::Panel panel;
   panel.title = "joint " + number + " " + info.name;
   panel.y_label = info.unit;
-  const std::string name = quantity == JointQuantity::jerk ? "(ddq_des." + number + ")'"
-                                                           : std::string(info.column) + "." + number;
+  const std::string name = quantity == JointQuantity::jerk ? "(" + col::of_joint(col::ddq_des, joint + 1) + ")'"
+                                                           : col::of_joint(info.column, joint + 1);
   panel.series.push_back({name, columns.t(), columns.value(quantity, joint), render::palette(0)});
   panel.series.push_back({"upper", columns.t(), columns.upper(quantity, joint), kUpper,
                           render::LineStyle::bound});
@@ -150,27 +151,27 @@ std::string short_joint_name(long joint) {
 
 JointQuantityInfo joint_quantity_info(JointQuantity quantity) {
   switch (quantity) {
-    case JointQuantity::velocity: return {"velocity", "[rad/s]", "dq_des"};
-    case JointQuantity::acceleration: return {"acceleration", "[rad/s^2]", "ddq_des"};
+    case JointQuantity::velocity: return {"velocity", "[rad/s]", col::dq_des};
+    case JointQuantity::acceleration: return {"acceleration", "[rad/s^2]", col::ddq_des};
     case JointQuantity::jerk: return {"jerk", "[rad/s^3]", ""};
-    case JointQuantity::torque: return {"torque", "[N m]", "tau"};
+    case JointQuantity::torque: return {"torque", "[N m]", col::tau};
     case JointQuantity::torque_rate: break;
   }
-  return {"torque rate", "[N m/s]", "dtau"};
+  return {"torque rate", "[N m/s]", col::dtau};
 }
 
 ManipulatorColumns::ManipulatorColumns(const io::Trace& trace,
                                        const scenario::ManipulatorScenario& scenario, bool jerk_from_column)
     : columns_(trace), joints_(static_cast<long>(scenario.dof())) {
-  const std::span<const double> t = columns_["t"];
+  const std::span<const double> t = columns_[col::t];
   const std::size_t n = t.size();
   const double period = scenario.header.sample_time;
   for (long j = 0; j < joints_ && jerk_from_column; ++j) {
-    const std::span<const double> dddq = columns_["dddq_des." + std::to_string(j + 1)];
+    const std::span<const double> dddq = columns_[col::of_joint(col::dddq_des, j + 1)];
     jerk_.emplace_back(dddq.begin(), dddq.end());
   }
   for (long j = 0; j < joints_ && !jerk_from_column; ++j) {
-    const std::span<const double> ddq = columns_["ddq_des." + std::to_string(j + 1)];
+    const std::span<const double> ddq = columns_[col::of_joint(col::ddq_des, j + 1)];
     std::vector<double> jerk(n, kNaN);
     for (std::size_t k = 1; k < n; ++k) jerk[k] = (ddq[k] - ddq[k - 1]) / period;
     jerk_.push_back(std::move(jerk));
@@ -180,12 +181,12 @@ ManipulatorColumns::ManipulatorColumns(const io::Trace& trace,
   lower_.assign(quantities, std::vector<std::vector<double>>(joints, std::vector<double>(n)));
   upper_ = lower_;
   for (std::size_t k = 0; k < n; ++k) {
-    const scenario::JointLimits& limits = scenario.limits_at(t[k]);
+    const scaling::JointLimits& limits = scenario.limits.at(t[k]);
     for (const JointQuantity q : kQuantities) {
-      const auto& in_force = intervals(limits, q);
+      const auto [lower, upper] = intervals(limits, q);
       for (std::size_t j = 0; j < joints; ++j) {
-        lower_[index(q)][j][k] = in_force[j].first;
-        upper_[index(q)][j][k] = in_force[j].second;
+        lower_[index(q)][j][k] = lower[static_cast<Eigen::Index>(j)];
+        upper_[index(q)][j][k] = upper[static_cast<Eigen::Index>(j)];
       }
     }
   }
@@ -193,7 +194,7 @@ ManipulatorColumns::ManipulatorColumns(const io::Trace& trace,
 
 std::span<const double> ManipulatorColumns::value(JointQuantity quantity, long joint) {
   if (quantity == JointQuantity::jerk) return jerk_[static_cast<std::size_t>(joint)];
-  return columns_[std::string(joint_quantity_info(quantity).column) + "." + std::to_string(joint + 1)];
+  return columns_[col::of_joint(joint_quantity_info(quantity).column, joint + 1)];
 }
 
 std::span<const double> ManipulatorColumns::lower(JointQuantity quantity, long joint) const {
@@ -225,14 +226,14 @@ void add_if_finite(render::Panel& panel, render::Series series) {
 }
 
 render::Figure parameter_figure(render::TraceColumns& columns) {
-  const std::span<const double> t = columns["t"];
+  const std::span<const double> t = columns[col::t];
   render::Figure figure;
   figure.x_label = "t [s]";
   render::Panel u;
   u.title = "time law u_d and parameter u";
   u.y_label = "[u]";
-  u.series.push_back({"u_d", t, columns["u_d"], render::palette(7)});
-  u.series.push_back({"u", t, columns["u"], render::palette(0)});
+  u.series.push_back({col::u_d, t, columns[col::u_d], render::palette(7)});
+  u.series.push_back({col::u, t, columns[col::u], render::palette(0)});
   figure.panels.push_back(std::move(u));
 
   struct Derivative {
@@ -243,9 +244,9 @@ render::Figure parameter_figure(render::TraceColumns& columns) {
     const char* upper;
   };
   const Derivative derivatives[] = {
-      {"du/dt against R-, R+", "[u/s]", "du", "R-", "R+"},
-      {"d2u/dt2 against S-, S+", "[u/s^2]", "ddu", "S-", "S+"},
-      {"d3u/dt3 against U-, U+", "[u/s^3]", "dddu", "U-", "U+"},
+      {"du/dt against R-, R+", "[u/s]", col::du, "R-", "R+"},
+      {"d2u/dt2 against S-, S+", "[u/s^2]", col::ddu, "S-", "S+"},
+      {"d3u/dt3 against U-, U+", "[u/s^3]", col::dddu, "U-", "U+"},
   };
   for (const Derivative& d : derivatives) {
     render::Panel panel;
@@ -253,8 +254,8 @@ render::Figure parameter_figure(render::TraceColumns& columns) {
     panel.y_label = d.unit;
     const std::string column = d.column;
     panel.series.push_back({column, t, columns[column], render::palette(0)});
-    add_if_finite(panel, {d.upper, t, columns[column + "_max"], kUpper, render::LineStyle::bound});
-    add_if_finite(panel, {d.lower, t, columns[column + "_min"], kLower, render::LineStyle::bound});
+    add_if_finite(panel, {d.upper, t, columns[col::bound_max(column)], kUpper, render::LineStyle::bound});
+    add_if_finite(panel, {d.lower, t, columns[col::bound_min(column)], kLower, render::LineStyle::bound});
     focus_on_data(panel);
     figure.panels.push_back(std::move(panel));
   }
@@ -281,72 +282,73 @@ render::Image render_columns(const std::vector<render::Figure>& figures, int col
   return out;
 }
 
-std::vector<std::filesystem::path> write_run_plots(const ScenarioRun& run,
-                                                   const std::filesystem::path& scenario,
+std::vector<std::filesystem::path> write_run_plots(const ScenarioRun& run, const scenario::Scenario& scenario,
                                                    const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> written;
-  if (run.kind == "filter") {
+  const auto filter_plots = [&](const scenario::FilterScenario&) {
     render::TraceColumns columns(run.trace);
     write_png(render::render_figure(render::filter_run_figure(columns), kPlotWidth, kPlotHeight,
                                     kPlotStyle),
               dir / "filter.png", written);
-    return written;
-  }
-  const scenario::ManipulatorScenario s = read_manipulator(scenario);
-  ManipulatorColumns columns(run.trace, s, run.decimated);
-  write_png(render::render_figure(parameter_figure(columns.trace()), kPlotWidth, kPlotHeight,
-                                  kPlotStyle),
-            dir / "parameter.png", written);
-  io::throw_if_interrupted();
-  // One column per quantity, one row per joint; tall enough for every joint's panel.
-  const int height = std::max(kPlotHeight, 250 * static_cast<int>(columns.joints()));
-  const render::FigureStyle style{.font_scale = 100};
-  write_png(render_columns({joint_figure(columns, JointQuantity::velocity),
-                            joint_figure(columns, JointQuantity::acceleration),
-                            joint_figure(columns, JointQuantity::jerk)},
-                           600, height, style),
-            dir / "joints.png", written);
-  io::throw_if_interrupted();
-  write_png(render_columns({joint_figure(columns, JointQuantity::torque),
-                            joint_figure(columns, JointQuantity::torque_rate)},
-                           700, height, style),
-            dir / "torques.png", written);
+  };
+  const auto manipulator_plots = [&](const scenario::ManipulatorScenario& s) {
+    ManipulatorColumns columns(run.trace, s, run.decimated);
+    write_png(render::render_figure(parameter_figure(columns.trace()), kPlotWidth, kPlotHeight,
+                                    kPlotStyle),
+              dir / "parameter.png", written);
+    io::throw_if_interrupted();
+    // One column per quantity, one row per joint; tall enough for every joint's panel.
+    const int height = std::max(kPlotHeight, 250 * static_cast<int>(columns.joints()));
+    const render::FigureStyle style{.font_scale = 100};
+    write_png(render_columns({joint_figure(columns, JointQuantity::velocity),
+                              joint_figure(columns, JointQuantity::acceleration),
+                              joint_figure(columns, JointQuantity::jerk)},
+                             600, height, style),
+              dir / "joints.png", written);
+    io::throw_if_interrupted();
+    write_png(render_columns({joint_figure(columns, JointQuantity::torque),
+                              joint_figure(columns, JointQuantity::torque_rate)},
+                             700, height, style),
+              dir / "torques.png", written);
+  };
+  std::visit(scenario::Overloaded{filter_plots, manipulator_plots}, scenario);
   return written;
 }
 
-std::filesystem::path write_run_video(const ScenarioRun& run, const std::filesystem::path& scenario,
+std::filesystem::path write_run_video(const ScenarioRun& run, const scenario::Scenario& scenario,
                                       const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / "video.mp4";
   const double duration =
       run.trace.row_count() == 0 ? 0.0 : run.trace.at(run.trace.row_count() - 1, 0);
-  if (run.kind == "filter") {
+  const auto filter_video = [&](const scenario::FilterScenario&) {
     render::TraceColumns columns(run.trace);
     const render::FigureVideoSettings settings;
     render::write_figure_video(path, render::filter_run_figure(columns), duration, settings);
-    return path;
-  }
-  const scenario::ManipulatorScenario s = read_manipulator(scenario);
-  ManipulatorColumns columns(run.trace, s, run.decimated);
-  const std::vector<double> plus_one(run.trace.row_count(), 1.0);
-  const std::vector<double> minus_one(run.trace.row_count(), -1.0);
-  const render::Figure figure = manipulator_video_figure(columns, plus_one, minus_one);
-  // qpos of each joint at t: the sample at or just before t (samples are T apart).
-  const std::span<const double> t = columns.t();
-  std::vector<std::span<const double>> q;
-  for (long j = 0; j < columns.joints(); ++j) q.push_back(columns.trace()["q." + std::to_string(j + 1)]);
-  const mjModel& model = *s.model;
-  render::RunVideoSettings settings;
-  settings.camera = motion_camera(model, q);
-  render::write_run_video(path, model, figure, duration,
-                          [&](double time, mjData& data) {
-                            const auto after = std::upper_bound(t.begin(), t.end(), time + 1e-9);
-                            const auto k = static_cast<std::size_t>(
-                                std::max<std::ptrdiff_t>(0, after - t.begin() - 1));
-                            for (std::size_t j = 0; j < q.size(); ++j) {
-                              data.qpos[model.jnt_qposadr[j]] = q[j][k];
-                            }
-                          },
-                          settings);
+  };
+  const auto manipulator_video = [&](const scenario::ManipulatorScenario& s) {
+    ManipulatorColumns columns(run.trace, s, run.decimated);
+    const std::vector<double> plus_one(run.trace.row_count(), 1.0);
+    const std::vector<double> minus_one(run.trace.row_count(), -1.0);
+    const render::Figure figure = manipulator_video_figure(columns, plus_one, minus_one);
+    // qpos of each joint at t: the sample at or just before t (samples are T apart).
+    const std::span<const double> t = columns.t();
+    std::vector<std::span<const double>> q;
+    for (long j = 0; j < columns.joints(); ++j) q.push_back(columns.trace()[col::of_joint(col::q, j + 1)]);
+    const mjModel& model = *s.model;
+    render::RunVideoSettings settings;
+    settings.camera = motion_camera(model, q);
+    render::write_run_video(path, model, figure, duration,
+                            [&](double time, mjData& data) {
+                              const auto after = std::upper_bound(t.begin(), t.end(), time + 1e-9);
+                              const auto k = static_cast<std::size_t>(
+                                  std::max<std::ptrdiff_t>(0, after - t.begin() - 1));
+                              for (std::size_t j = 0; j < q.size(); ++j) {
+                                data.qpos[model.jnt_qposadr[j]] = q[j][k];
+                              }
+                            },
+                            settings);
+  };
+  std::visit(scenario::Overloaded{filter_video, manipulator_video}, scenario);
   return path;
 }
 

@@ -18,17 +18,13 @@
 #include "estimation/kalman_settings.hpp"
 #include "path/path.hpp"
 #include "path/time_law.hpp"
+#include "scaling/joint_limits.hpp"
 #include "scaling/scaling_settings.hpp"
+#include "schedule/schedule.hpp"
 #include "scenario/common.hpp"
 #include "sensor/sensor_settings.hpp"
 
 namespace tss::scenario {
-
-// Per-joint [lower, upper] intervals (thesis 2.1-2.5). Units: rad/s, rad/s^2, rad/s^3, N m, N m/s.
-struct JointLimits {
-  using Intervals = std::vector<std::pair<double, double>>;
-  Intervals velocity, acceleration, jerk, torque, torque_rate;
-};
 
 struct ManipulatorScenario {
   Header header;
@@ -45,18 +41,13 @@ struct ManipulatorScenario {
   std::shared_ptr<const path::Path> path;
   std::string time_law_type;             // quintic | constant_speed
   std::shared_ptr<const path::TimeLaw> time_law;
-  JointLimits limits;                    // in force from t = 0
-  struct LimitChange {
-    double t = 0;                        // [s], increasing, > 0
-    JointLimits limits;                  // in force from t on
-  };
-  std::vector<LimitChange> limit_changes;
+  // limits: in force from t = 0; then a row per limit_changes entry, in force from its t on.
+  schedule::Schedule<scaling::JointLimits> limits;
   Eigen::VectorXd initial;               // initial joint positions [rad], at rest
   bool scaling = false;                  // true: the TSS scales the time law
   scaling::ScalingSettings scaling_settings{scaling::ScalingMethod::reactive, {100, 1000, 1e5, 1, 10}, 8};
 
   Eigen::Index dof() const { return initial.size(); }
-  const JointLimits& limits_at(double t) const;
 };
 
 ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::filesystem::path& file);

@@ -5,6 +5,7 @@
 
 #include "io/interrupt.hpp"
 #include "io/json.hpp"
+#include "io/trace_columns.hpp"
 #include "simulation/closed_loop.hpp"
 
 namespace tss::simulation {
@@ -12,8 +13,8 @@ namespace tss::simulation {
 namespace {
 
 // How far x lies outside [lower, upper] (0 inside).
-double excess(double x, std::pair<double, double> bounds) {
-  return std::max({bounds.first - x, x - bounds.second, 0.0});
+double excess(double x, double lower, double upper) {
+  return std::max({lower - x, x - upper, 0.0});
 }
 
 void write_vector(io::JsonWriter& json, const std::string& key, const std::vector<double>& values) {
@@ -25,17 +26,21 @@ void write_vector(io::JsonWriter& json, const std::string& key, const std::vecto
 }  // namespace
 
 std::vector<std::string> manipulator_trace_columns(long joints) {
-  std::vector<std::string> columns{"t",      "u_d",     "u",       "du",       "ddu",      "dddu",
-                                   "du_min", "du_max",  "ddu_min", "ddu_max",  "dddu_min", "dddu_max"};
+  namespace col = io::trace_columns;
+  std::vector<std::string> columns{col::t, col::u_d, col::u, col::du, col::ddu, col::dddu};
+  for (const char* quantity : {col::du, col::ddu, col::dddu}) {
+    columns.push_back(col::bound_min(quantity));
+    columns.push_back(col::bound_max(quantity));
+  }
   for (long i = 1; i <= joints; ++i) {
-    for (const char* name : {"q_des", "q", "q_est", "dq_des", "dq", "dq_est", "ddq_des", "ddq_est", "tau",
-                             "dtau"}) {
-      columns.push_back(std::string(name) + "." + std::to_string(i));
+    for (const char* name : {col::q_des, col::q, col::q_est, col::dq_des, col::dq, col::dq_est, col::ddq_des,
+                             col::ddq_est, col::tau, col::dtau}) {
+      columns.push_back(col::of_joint(name, i));
     }
   }
   // Beyond the contract, after every joint's group: the desired jerk q_d'''.
-  for (long i = 1; i <= joints; ++i) columns.push_back("dddq_des." + std::to_string(i));
-  columns.push_back("bounds_status");  // the TSS's flags (scaling::BoundsStatus); 0 without scaling
+  for (long i = 1; i <= joints; ++i) columns.push_back(col::of_joint(col::dddq_des, i));
+  columns.push_back(col::bounds_status);  // the TSS's flags (scaling::BoundsStatus); 0 without scaling
   return columns;
 }
 
@@ -79,7 +84,7 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
     const LoopSample& s = loop.step();
     const path::ParameterState& p = s.parameter.state;
     const path::ParameterBounds& b = s.parameter.bounds;
-    const scenario::JointLimits& limits = scenario.limits_at(s.t);
+    const scaling::JointLimits& limits = scenario.limits.at(s.t);
     std::size_t c = 0;
     for (const double v : {s.t, s.desired.u, p.u, p.du, p.ddu, p.dddu, b.du_min, b.du_max, b.ddu_min,
                            b.ddu_max, b.dddu_min, b.dddu_max}) {
@@ -92,11 +97,12 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
         row[c++] = v;
       }
       JointViolation& v = summary.violations[j];
-      v.velocity = std::max(v.velocity, excess(s.reference.dq[i], limits.velocity[j]));
-      v.acceleration = std::max(v.acceleration, excess(s.reference.ddq[i], limits.acceleration[j]));
-      v.jerk = std::max(v.jerk, excess(s.reference.dddq[i], limits.jerk[j]));
-      v.torque = std::max(v.torque, excess(s.tau[i], limits.torque[j]));
-      v.torque_rate = std::max(v.torque_rate, excess(s.dtau[i], limits.torque_rate[j]));
+      v.velocity = std::max(v.velocity, excess(s.reference.dq[i], limits.velocity_min[i], limits.velocity_max[i]));
+      v.acceleration = std::max(v.acceleration,
+                                excess(s.reference.ddq[i], limits.acceleration_min[i], limits.acceleration_max[i]));
+      v.jerk = std::max(v.jerk, excess(s.reference.dddq[i], limits.jerk_min[i], limits.jerk_max[i]));
+      v.torque = std::max(v.torque, excess(s.tau[i], limits.torque_min[i], limits.torque_max[i]));
+      v.torque_rate = std::max(v.torque_rate, excess(s.dtau[i], limits.torque_rate_min[i], limits.torque_rate_max[i]));
       summary.max_tracking_error[j] =
           std::max(summary.max_tracking_error[j], std::abs(s.reference.q[i] - s.q[i]));
       if (s.tau[i] <= torque_min[i] || s.tau[i] >= torque_max[i]) ++summary.saturated_samples[j];
