@@ -244,6 +244,46 @@ JointLimits read_limits(const YamlMap& limits, long n, const mjModel& model, con
   return out;
 }
 
+// The optional `disturbance` block: torque steps and band-limited noise on the plant.
+DisturbanceSettings read_disturbance(const YamlMap& spec, long n) {
+  DisturbanceSettings out;
+  if (spec.has("steps")) {
+    for (const YamlMap& row : spec.maps("steps")) {
+      TorqueStep step;
+      step.t = row.number("t");
+      if (step.t < 0) row.fail("t", "expected a time >= 0 [s]");
+      const long joint = row.integer("joint");
+      if (joint < 1 || joint > n) {
+        row.fail("joint", "expected a joint number in [1, " + std::to_string(n) + "], found " + std::to_string(joint));
+      }
+      step.joint = joint - 1;
+      step.torque = row.number("torque");
+      row.finish();
+      out.steps.push_back(step);
+    }
+  } else {
+    spec.number_or("steps", 0);  // marks the optional key as read
+  }
+  if (spec.has("noise")) {
+    const YamlMap noise = spec.map("noise");
+    TorqueNoise settings;
+    const long seed = noise.integer("seed");
+    if (seed < 0) noise.fail("seed", "expected a whole number >= 0");
+    settings.seed = static_cast<std::uint64_t>(seed);
+    settings.std = joint_values(noise, "std", n);
+    require_non_negative(noise, "std", settings.std);
+    settings.bandwidth = noise.number("bandwidth");
+    require_positive(noise, "bandwidth", settings.bandwidth);
+    noise.finish();
+    out.noise = settings;
+  } else {
+    spec.number_or("noise", 0);  // marks the optional key as read
+  }
+  spec.finish();
+  if (out.empty()) spec.fail_here("expected 'steps' and/or 'noise'");
+  return out;
+}
+
 }  // namespace
 
 const JointLimits& ManipulatorScenario::limits_at(double t) const {
@@ -359,6 +399,12 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
     path::PathPoint start(n);
     s.path->evaluate(0, start);
     s.initial = start.f;
+  }
+
+  if (root.has("disturbance")) {
+    s.disturbance = read_disturbance(root.map("disturbance"), n);
+  } else {
+    root.number_or("disturbance", 0);  // marks the optional key as read
   }
 
   s.scaling = root.boolean_or("scaling", false);

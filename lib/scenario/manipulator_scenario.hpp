@@ -20,6 +20,7 @@
 #include "path/time_law.hpp"
 #include "scaling/scaling_settings.hpp"
 #include "scenario/common.hpp"
+#include "scenario/disturbance_settings.hpp"
 #include "sensor/sensor_settings.hpp"
 
 namespace tss::scenario {
@@ -52,6 +53,7 @@ struct ManipulatorScenario {
   };
   std::vector<LimitChange> limit_changes;
   Eigen::VectorXd initial;               // initial joint positions [rad], at rest
+  DisturbanceSettings disturbance;  // external torque on the plant; empty: none
   bool scaling = false;                  // true: the TSS scales the time law
   scaling::ScalingSettings scaling_settings{scaling::ScalingMethod::reactive, {100, 1000, 1e5, 1, 10}, 8};
 

@@ -36,6 +36,10 @@ ClosedLoop::ClosedLoop(const scenario::ManipulatorScenario& scenario,
       point_(scenario.dof()),
       previous_tau_(Eigen::VectorXd::Zero(scenario.dof())),
       sample_(scenario.dof()) {
+  if (!scenario.disturbance.empty()) {
+    disturbance_.emplace(scenario.disturbance, scenario.dof(), scenario.header.sample_time);
+    disturbance_torque_ = Eigen::VectorXd::Zero(scenario.dof());
+  }
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(scenario.dof());
   plant_.reset(scenario.initial, rest);
   initial_ = scenario.initial;
@@ -74,7 +78,12 @@ const LoopSample& ClosedLoop::step() {
   s.dtau = (s.tau - previous_tau_) / T_;
   const auto controlled = std::chrono::steady_clock::now();
 
-  plant_.advance(s.tau);
+  if (disturbance_) {
+    disturbance_->sample(s.index, s.t, disturbance_torque_);
+    plant_.advance(s.tau, disturbance_torque_);
+  } else {
+    plant_.advance(s.tau);
+  }
   previous_tau_ = s.tau;
   ++next_index_;
   const auto done = std::chrono::steady_clock::now();

@@ -7,11 +7,14 @@
 //      the TSS with it) returns u, u', u'', u''' and the bounds it used
 //   4. the path and the chain rule give                         q_d, q_d', q_d'', q_d'''
 //   5. the inverse dynamics controller computes the saturated   tau
-//   6. the plant holds tau for one period (physics substeps) and reaches t + T.
+//   6. the plant holds tau for one period (physics substeps) and reaches t + T; with a
+//      scenario `disturbance`, the disturbance torque is applied to the plant as well, unknown
+//      to the controller.
 // The arm starts at rest at the scenario's initial configuration, held before t = 0 by the
 // controller's static torque h^(q0, 0); that torque is the "previous" one for dtau at k = 0.
 
 #include <memory>
+#include <optional>
 
 #include <Eigen/Core>
 
@@ -22,6 +25,7 @@
 #include "scenario/manipulator_scenario.hpp"
 #include "sensor/position_sensor.hpp"
 #include "simulation/plant.hpp"
+#include "simulation/torque_disturbance.hpp"
 
 namespace tss::simulation {
 
@@ -69,6 +73,8 @@ class ClosedLoop {
   path::PathPoint point_;
   Eigen::VectorXd previous_tau_;
   Eigen::VectorXd initial_;  // the known start configuration, at rest
+  std::optional<TorqueDisturbance> disturbance_;  // none: the plant is stepped as before
+  Eigen::VectorXd disturbance_torque_;
   LoopSample sample_;
   long next_index_ = 0;
 };

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 
 #include "io/interrupt.hpp"
 #include "io/json.hpp"
@@ -70,6 +72,9 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   const auto& torque_min = loop.controller().torque_min();
   const auto& torque_max = loop.controller().torque_max();
   std::vector<double> row(columns.size());
+  const double u_final = scenario.path->length();
+  const double end_tolerance = 1e-6 * (1 + u_final);
+  summary.motion_time = std::numeric_limits<double>::quiet_NaN();
   sink.begin(columns, static_cast<std::size_t>(samples));
   double step_total = 0, control_total = 0;
 
@@ -103,6 +108,7 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
     }
     for (long i = 0; i < n; ++i) row[c++] = s.reference.dddq[i];
     row[c++] = static_cast<double>(s.parameter.status);
+    if (std::isnan(summary.motion_time) && p.u >= u_final - end_tolerance) summary.motion_time = s.t;
     for (std::size_t flag = 0; flag < summary.status_samples.size(); ++flag) {
       if ((s.parameter.status >> flag) & 1u) ++summary.status_samples[flag];
     }
@@ -170,6 +176,7 @@ std::string manipulator_summary_json(const ManipulatorSummary& summary) {
   json.begin_array("notes");
   for (const std::string& note : summary.notes) json.value("", note);
   json.end_array();
+  json.value("motion_time", summary.motion_time);
   json.value("real_time_factor", summary.real_time_factor);
   json.begin_object("step_time");
   json.value("mean", summary.mean_step_seconds);

@@ -41,6 +41,11 @@ void Plant::advance(const Eigen::VectorXd& tau) {
   read_state();
 }
 
+void Plant::advance(const Eigen::VectorXd& tau, const Eigen::VectorXd& external) {
+  for (int i = 0; i < model_->nv; ++i) data_->qfrc_applied[i] = external[i];
+  advance(tau);
+}
+
 void Plant::read_state() {
   for (int i = 0; i < model_->nq; ++i) position_[i] = data_->qpos[i];
   for (int i = 0; i < model_->nv; ++i) velocity_[i] = data_->qvel[i];

@@ -21,6 +21,9 @@ class Plant {
   // Holds the joint torques tau [N m] for one control period, through each joint's motor or as a
   // generalised force (mujoco_model/model_layout.hpp). Allocates nothing.
   void advance(const Eigen::VectorXd& tau);
+  // The same with an external joint torque [N m] (qfrc_applied) held over the period too: a
+  // disturbance the controller does not know. Allocates nothing.
+  void advance(const Eigen::VectorXd& tau, const Eigen::VectorXd& external);
 
   double time() const { return data_->time; }                  // [s]
   const Eigen::VectorXd& position() const { return position_; }  // q [rad]
