@@ -91,7 +91,10 @@ std::vector<std::filesystem::path> find_scenarios(const std::filesystem::path& d
     throw io::InputError({dir.string(), 0, 0}, "", "scenario folder not found");
   }
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".yaml") out.push_back(entry.path());
+    // Sweep files (*.sweep.yaml, docs/contracts.md#sweep-files) name scenarios; they are not ones.
+    const std::string file_name = entry.path().filename().string();
+    const bool sweep = file_name.size() > 11 && file_name.ends_with(".sweep.yaml");
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml" && !sweep) out.push_back(entry.path());
   }
   std::sort(out.begin(), out.end());
   return out;

@@ -40,7 +40,7 @@ struct CheckEntry {
   std::string report;  // the comparison report, the input error, or the other files of a duplicate
 };
 
-// Scenario files (*.yaml) under dir, sorted.
+// Scenario files (*.yaml, not *.sweep.yaml) under dir, sorted.
 std::vector<std::filesystem::path> find_scenarios(const std::filesystem::path& dir);
 
 // Throws io::InputError for a missing or empty scenario folder and for an unknown name in

@@ -38,7 +38,17 @@ bool is_run_output_name(const std::string& name) {
   return false;
 }
 
-OutputFolder::OutputFolder(fs::path target) : target_(normalised(target)) {
+OutputFolder::OutputFolder(fs::path target)
+    : OutputFolder(
+          std::move(target),
+          [](const fs::directory_entry& entry) {
+            return is_run_output_name(entry.path().filename().string()) && entry.is_regular_file();
+          },
+          "a run") {}
+
+OutputFolder::OutputFolder(fs::path target, const std::function<bool(const fs::directory_entry&)>& replaceable,
+                           const std::string& writer)
+    : target_(normalised(target)) {
   if (target_ == target_.root_path()) throw OutputError("cannot use " + target_.string() + " as an output folder");
   const std::string shown = target.string();
   std::error_code error;
@@ -97,10 +107,10 @@ OutputFolder::OutputFolder(fs::path target) : target_(normalised(target)) {
     if (fs::is_directory(target_)) {
       for (const auto& entry : fs::directory_iterator(target_)) {
         const std::string name = entry.path().filename().string();
-        if (!is_run_output_name(name) || !entry.is_regular_file()) {
-          throw OutputError("output folder " + shown + " holds '" + name +
-                            "', which a run does not write; a run replaces the whole folder, so choose an "
-                            "empty or new folder");
+        if (!replaceable(entry)) {
+          throw OutputError("output folder " + shown + " holds '" + name + "', which " + writer +
+                            " does not write; " + writer +
+                            " replaces the whole folder, so choose an empty or new folder");
         }
       }
     }

@@ -12,6 +12,7 @@
 // summary.json, the PNGs, video.mp4): a folder with anything else is refused, not deleted.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace tss::runner {
@@ -20,6 +21,11 @@ class OutputFolder {
  public:
   // Throws OutputError if the folder cannot be made, is locked or holds other files.
   explicit OutputFolder(std::filesystem::path target);
+  // The same for another writer (e.g. a sweep): an existing DIR is replaced only if
+  // replaceable accepts every entry in it; writer names it in the refusal ("a sweep").
+  OutputFolder(std::filesystem::path target,
+               const std::function<bool(const std::filesystem::directory_entry&)>& replaceable,
+               const std::string& writer);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;

@@ -107,6 +107,13 @@ LoadedScenario load_scenario(const std::filesystem::path& file) {
   return out;
 }
 
+// Discards the rows: a run without trace.csv (`tss run --no-trace`, sweeps).
+class DiscardingSink : public io::TraceSink {
+ public:
+  void begin(const std::vector<std::string>&, std::size_t) override {}
+  void add_row(std::span<const double>) override {}
+};
+
 // Runs it, the rows going to sink; ScenarioRun::trace is left empty.
 ScenarioRun run_loaded(const LoadedScenario& loaded, io::TraceSink& sink) {
   ScenarioRun out{loaded.kind, loaded.name, {}, {}};
@@ -149,7 +156,7 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
   const std::filesystem::path dir =
       options.output_dir.empty() ? std::filesystem::path("results") / "runs" / loaded.name : options.output_dir;
   OutputFolder folder(dir);  // locked; files go to its staging folder until commit()
-  const double needed = static_cast<double>(loaded.samples) * static_cast<double>(loaded.columns) * kBytesPerNumber;
+  const double needed = !options.trace ? 0.0 : static_cast<double>(loaded.samples) * static_cast<double>(loaded.columns) * kBytesPerNumber;
   const double free = folder.free_bytes();
   if (needed > free) {
     throw OutputError("trace.csv needs about " + megabytes(needed) + " (" + std::to_string(loaded.samples) +
@@ -164,17 +171,20 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
   try {
     ScenarioRun run;
     {
-      io::CsvTraceWriter csv(staging / "trace.csv", kTraceDigits);
+      std::optional<io::CsvTraceWriter> csv;
+      DiscardingSink discard;
+      if (options.trace) csv.emplace(staging / "trace.csv", kTraceDigits);
+      io::TraceSink& rows = csv ? static_cast<io::TraceSink&>(*csv) : discard;
       io::EnvelopeTraceSink envelope;  // what the figures are drawn from: bounded whatever the duration
-      io::TeeTraceSink both({&csv, &envelope});
+      io::TeeTraceSink both({&rows, &envelope});
       const bool figures = options.plots || options.video;
-      run = run_loaded(loaded, figures ? static_cast<io::TraceSink&>(both) : csv);
+      run = run_loaded(loaded, figures ? static_cast<io::TraceSink&>(both) : rows);
       if (figures) {
         run.trace = std::move(envelope.trace());
         run.decimated = envelope.decimated();
       }
     }
-    report.files.push_back(dir / "trace.csv");
+    if (options.trace) report.files.push_back(dir / "trace.csv");
     io::write_file_atomically(staging / "summary.json", run.summary_json);
     report.files.push_back(dir / "summary.json");
     if (options.plots) {

@@ -15,6 +15,7 @@ struct RunOptions {
   std::filesystem::path output_dir;  // empty: results/runs/<name>/ under the working directory
   bool plots = false;
   bool video = false;
+  bool trace = true;  // false: no trace.csv (summary.json and figures only); the run is the same
 };
 
 // What a run produced. run_scenario holds the whole trace; tss run streams it to trace.csv
