@@ -1,6 +1,6 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tss/main.cpp)
   add_executable(tss tss/main.cpp)
-  target_link_libraries(tss PRIVATE tss_runner CLI11::CLI11)
+  target_link_libraries(tss PRIVATE tss_runner tss_sweep CLI11::CLI11)
 
   # `tss --version`: the project version and the git description, refreshed on every build.
   set(TSS_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/tss_version.hpp)

@@ -19,6 +19,7 @@
 #include "runner/check.hpp"
 #include "runner/figures.hpp"
 #include "runner/run.hpp"
+#include "sweep/sweep.hpp"
 #include "tss_version.hpp"
 
 namespace {
@@ -72,6 +73,36 @@ int run_command(const std::string& scenario, const tss::runner::RunOptions& opti
   for (const auto& note : report.notes) std::fprintf(stderr, "tss: note: %s\n", note.c_str());
   for (const auto& file : report.files) std::printf("wrote %s\n", file.string().c_str());
   return kSuccess;
+}
+
+// tss sweep: run here, plan for another engine, or collect what it ran. Exit status 1 when a
+// run failed or (collect) a run is missing.
+int sweep_command(const std::string& sweep_file, const tss::sweep::SweepOptions& options, const std::string& plan_dir,
+                  const std::string& collect_dir) {
+  tss::sweep::SweepReport report;
+  if (!collect_dir.empty()) {
+    report = tss::sweep::collect_sweep(collect_dir);
+  } else if (!plan_dir.empty()) {
+    tss::sweep::PlanOptions plan;
+    plan.output_dir = plan_dir;
+    plan.traces = options.traces;
+    std::error_code error;
+    plan.tss_executable = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error) plan.tss_executable = "tss";
+    report = tss::sweep::plan_sweep(sweep_file, plan);
+  } else {
+    report = tss::sweep::run_sweep(sweep_file, options);
+  }
+  for (const auto& file : report.files) std::printf("wrote %s\n", file.string().c_str());
+  if (!plan_dir.empty()) {
+    std::printf("planned %ld runs in %s (jobs.txt: one tss run per line; sbatch.sh: a Slurm array)\n", report.runs,
+                report.output_dir.string().c_str());
+    return kSuccess;
+  }
+  for (const auto& id : report.missing) std::printf("MISSING   %s\n", id.c_str());
+  for (const auto& id : report.failed) std::printf("FAILED    %s\n", id.c_str());
+  std::printf("sweep: %ld runs, %zu failed, %zu missing\n", report.runs, report.failed.size(), report.missing.size());
+  return report.failed.empty() && report.missing.empty() ? kSuccess : kFailed;
 }
 
 int compare_command(const std::string& a, const std::string& b, const tss::io::CompareOptions& options,
@@ -163,6 +194,25 @@ int tss_main(int argc, char** argv) {
   run->add_option("-o,--output", output_dir, "output folder (default: results/runs/<name>/)");
   run->add_flag("--plots", run_options.plots, "also write PNG figures");
   run->add_flag("--video", run_options.video, "also write an MP4 video");
+  bool no_trace = false;
+  run->add_flag("--no-trace", no_trace, "write summary.json (and figures) without trace.csv");
+
+  std::string sweep_file, plan_dir, collect_dir;
+  tss::sweep::SweepOptions sweep_options;
+  CLI::App* sweep = app.add_subcommand("sweep", "run a scenario over many seeds, model errors, speeds, disturbances");
+  sweep->add_option("sweep_file", sweep_file, "sweep file (YAML)");
+  sweep->add_option("-o,--output", sweep_options.output_dir, "output folder (default: results/sweeps/<name>/)");
+  sweep->add_option("--jobs", sweep_options.jobs, "runs at once (default: the core count)")->check(CLI::PositiveNumber);
+  sweep->add_flag("--traces", sweep_options.traces, "keep every run's trace.csv");
+  auto* plan_option = sweep->add_option("--plan", plan_dir, "write the expanded scenarios and a jobs file into DIR");
+  auto* collect_option = sweep->add_option("--collect", collect_dir, "merge the finished runs of a plan folder DIR");
+  plan_option->excludes(collect_option);
+  collect_option->excludes("sweep_file");
+  collect_option->excludes("--jobs");
+  collect_option->excludes("--traces");
+  collect_option->excludes("-o");
+  plan_option->excludes("--jobs");
+  plan_option->excludes("-o");
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("scenario", scenario, "scenario file (YAML)")->required();
@@ -214,6 +264,7 @@ int tss_main(int argc, char** argv) {
   try {
     if (*run) {
       run_options.output_dir = output_dir;
+      run_options.trace = !no_trace;
       return run_command(scenario, run_options);
     }
     if (*validate) {
@@ -225,6 +276,12 @@ int tss_main(int argc, char** argv) {
       return compare_command(trace_a, trace_b, compare_options, verbose);
     }
     if (*check) return check_command(check_options);
+    if (*sweep) {
+      if (collect_dir.empty() && sweep_file.empty()) {
+        throw tss::io::InputError({"<command line>", 0, 0}, "", "tss sweep needs a sweep file (or --collect DIR)");
+      }
+      return sweep_command(sweep_file, sweep_options, plan_dir, collect_dir);
+    }
     if (*figures) {
       for (const auto& file : tss::runner::write_figures(figures_options)) {
         std::printf("wrote %s\n", file.string().c_str());
