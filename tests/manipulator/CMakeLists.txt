@@ -8,6 +8,7 @@ add_executable(tss_manipulator_tests
   test_manipulator_run.cpp
   test_faults.cpp
   own_model_test.cpp
+  test_disturbance.cpp
   scenario_files.cpp)
 target_link_libraries(tss_manipulator_tests PRIVATE tss_simulation GTest::gtest_main)
 target_compile_definitions(tss_manipulator_tests PRIVATE
