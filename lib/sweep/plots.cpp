@@ -13,8 +13,8 @@ namespace tss::sweep {
 
 namespace {
 
-constexpr int kWidth = 1400;
-constexpr int kPanelHeight = 260;
+constexpr int kWidth = 1000;
+constexpr int kPanelHeight = 190;
 constexpr int kBins = 8;  // boxes along a random axis
 constexpr Figure kPlotted[] = {Figure::velocity_excess, Figure::acceleration_excess, Figure::jerk_excess,
                                Figure::torque_excess,   Figure::torque_rate_excess,  Figure::motion_time,
