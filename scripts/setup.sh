@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(cmake g++ make pkg-config libmujoco-dev libeigen3-dev libosmesa6-dev libyaml-cpp-dev
           libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libglpk-dev zlib1g-dev ffmpeg
           libqhull-dev   # MuJoCo's CMake config names the qhull headers
-          nlohmann-json3-dev)  # the tests read summary.json with it
+          nlohmann-json3-dev   # the tests read summary.json with it, tss sweep too
+          parallel)            # GNU parallel: the tests run a sweep plan with it
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -23,3 +23,7 @@ target_compile_definitions(tss_bench_tss PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURC
 
 add_executable(tss_bench_csv bench_csv.cpp)
 target_link_libraries(tss_bench_csv PRIVATE tss_io benchmark::benchmark)
+
+add_executable(tss_bench_sweep bench_sweep.cpp)
+target_link_libraries(tss_bench_sweep PRIVATE tss_sweep benchmark::benchmark)
+target_compile_definitions(tss_bench_sweep PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

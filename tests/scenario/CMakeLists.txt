@@ -4,7 +4,7 @@ target_include_directories(tss_scenario_tests PRIVATE ${PROJECT_SOURCE_DIR}/test
 gtest_discover_tests(tss_scenario_tests)
 
 add_executable(tss_scenario_mutation_tests test_mutation.cpp)
-target_link_libraries(tss_scenario_mutation_tests PRIVATE tss_runner GTest::gtest_main)
+target_link_libraries(tss_scenario_mutation_tests PRIVATE tss_runner tss_sweep GTest::gtest_main)
 target_include_directories(tss_scenario_mutation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tss_scenario_mutation_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                           $<$<BOOL:${TSS_SANITIZE}>:TSS_SANITIZED>)

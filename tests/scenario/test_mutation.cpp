@@ -1,6 +1,6 @@
 // Mutation tests of the scenario loader: random edits of every valid scenario in scenarios/
 // end either in a valid scenario or in an InputError naming the file — never another
-// exception, a crash or a hang.
+// exception, a crash or a hang. The same for the sweep files in scenarios/sweeps/.
 
 #include <filesystem>
 #include <fstream>
@@ -14,6 +14,7 @@
 #include "io/temp_dir.hpp"
 #include "runner/check.hpp"
 #include "runner/run.hpp"
+#include "sweep/sweep_file.hpp"
 
 namespace tss::scenario {
 namespace {
@@ -63,8 +64,10 @@ std::string mutate(std::string text, std::mt19937_64& rng) {
 // manipulator scenarios) costs ten times as much.
 #ifdef TSS_SANITIZED
 constexpr int kEditsPerScenario = 60;
+constexpr int kEditsPerSweep = 20;
 #else
 constexpr int kEditsPerScenario = 300;
+constexpr int kEditsPerSweep = 100;  // each read loads and checks every base scenario
 #endif
 
 TEST(ScenarioMutation, RandomEditsEndInValidOrInputError) {
@@ -102,6 +105,40 @@ TEST(ScenarioMutation, RandomEditsEndInValidOrInputError) {
   }
   std::printf("%d mutated scenarios: %d still valid, %d rejected with a located message\n", valid + rejected,
               valid, rejected);
+}
+
+TEST(SweepMutation, RandomEditsEndInValidOrInputError) {
+  test::TempDir dir;
+  std::mt19937_64 rng(4242);
+  int valid = 0, rejected = 0, files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(TSS_SOURCE_DIR "/scenarios/sweeps")) {
+    if (!entry.path().string().ends_with(".sweep.yaml")) continue;
+    ++files;
+    // The base scenarios by absolute path, so that the copy in dir finds them.
+    std::string text = read_text(entry.path());
+    for (std::size_t at; (at = text.find("../manipulator/")) != std::string::npos;) {
+      text.replace(at, 15, TSS_SOURCE_DIR "/scenarios/manipulator/");
+    }
+    for (int i = 0; i < kEditsPerSweep; ++i) {
+      std::string edited = text;
+      const int edits = 1 + static_cast<int>(rng() % 3);
+      for (int e = 0; e < edits; ++e) edited = mutate(edited, rng);
+      const auto file = dir.path() / "mutated.sweep.yaml";
+      std::ofstream(file) << edited;
+      try {
+        sweep::read_sweep_file(file);
+        ++valid;
+      } catch (const io::InputError& error) {
+        ++rejected;
+        EXPECT_NE(std::string(error.what()).find(".yaml"), std::string::npos) << error.what();
+      } catch (const std::exception& error) {
+        ADD_FAILURE() << "not an InputError: " << error.what() << "\n--- input ---\n" << edited;
+      }
+    }
+  }
+  EXPECT_GE(files, 2);
+  std::printf("%d mutated sweep files: %d still valid, %d rejected with a located message\n", valid + rejected, valid,
+              rejected);
 }
 
 }  // namespace
