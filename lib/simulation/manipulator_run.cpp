@@ -73,7 +73,7 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   const auto& torque_max = loop.controller().torque_max();
   std::vector<double> row(columns.size());
   const double u_final = scenario.path->length();
-  const double end_tolerance = 1e-6 * (1 + u_final);
+  const double end_tolerance = 1e-4 * (1 + u_final);
   summary.motion_time = std::numeric_limits<double>::quiet_NaN();
   sink.begin(columns, static_cast<std::size_t>(samples));
   double step_total = 0, control_total = 0;

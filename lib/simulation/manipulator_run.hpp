@@ -39,8 +39,9 @@ struct ManipulatorSummary {
   // Samples in which the TSS reported each flag, in bit order of scaling::BoundsStatus:
   // velocity_capped, acceleration_infeasible, jerk_infeasible, recovering (all 0 without scaling).
   std::array<long, 4> status_samples{};
-  // First sample time at which u is at the end of the path (within 1e-6 (1 + u_f)); NaN when
-  // the run ends before (written as null).
+  // First sample time at which u is at the end of the path, within 1e-4 (1 + u_f) of u_f (the
+  // reactive TSS creeps over the last 1e-4, docs/contracts.md#manipulator-summary); NaN when the
+  // run ends before (written as null).
   double motion_time = 0;                   // [s]
   double real_time_factor = 0;              // simulated time / wall-clock time of the run
   double mean_step_seconds = 0, max_step_seconds = 0;        // one control period, with physics

@@ -77,9 +77,8 @@ void write_plan(const SweepSpec& spec, const std::vector<RunSpec>& runs, const f
     head.end_object();
   }
   head.end_array();
-  std::string text = head.str();
-  text.pop_back();  // the closing brace: the runs follow, one a line
-  out.write(text + ",\n  \"runs\": [");
+  // The object stays open: the runs follow, one a line, written as they are made.
+  out.write(head.str() + ",\n  \"runs\": [");
   for (const RunSpec& run : runs) {
     io::JsonWriter row;
     row.begin_object();
