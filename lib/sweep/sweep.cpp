@@ -1,8 +1,10 @@
 #include "sweep/sweep.hpp"
 
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -48,8 +50,8 @@ std::string shell_word(const std::string& text) {
 }
 
 // An expanded scenario that does not read is a problem of the sweep file: reported at its axes.
-[[noreturn]] void expanded_error(const SweepSpec& spec, const RunSpec& run, const io::InputError& error) {
-  throw io::InputError(spec.axes_where, "axes", "run " + run.id + ": the expanded scenario does not read: " + error.what());
+io::InputError expanded_error(const SweepSpec& spec, const RunSpec& run, const io::InputError& error) {
+  return io::InputError(spec.axes_where, "axes", "run " + run.id + ": the expanded scenario does not read: " + error.what());
 }
 
 // plan.json: what collect needs to rebuild the table without the sweep file.
@@ -163,49 +165,50 @@ void run_all(const SweepSpec& spec, const std::vector<RunSpec>& runs, const fs::
   std::map<std::size_t, RunResult> done;
   std::exception_ptr stop;  // an interruption or an expanded scenario that does not read
 
+  // Ends the sweep: the first reason wins, the other workers stop before their next run.
+  const auto stop_with = [&](std::exception_ptr reason) {
+    std::lock_guard lock(mutex);
+    if (!stop) stop = std::move(reason);
+    changed.notify_all();
+  };
   const auto worker = [&] {
-    while (true) {
-      std::size_t i = 0;
-      std::string text;
-      {
-        std::unique_lock lock(mutex);
-        changed.wait(lock, [&] { return stop || next >= runs.size() || next < written + window; });
-        if (stop || next >= runs.size()) return;
-        i = next++;
-        text = expanded_scenario(spec, runs[i]);  // under the lock: the base documents are shared
-      }
-      const RunSpec& run = runs[i];
-      RunResult result;
-      try {
-        const fs::path scenario = staging / "scenarios" / (run.id + ".yaml");
-        io::write_file_atomically(scenario, text);
-        runner::RunOptions options;
-        options.output_dir = staging / "runs" / run.id;
-        options.trace = traces;
-        runner::run_scenario_file(scenario, options);
-        result = read_run_summary(options.output_dir / "summary.json");
-      } catch (const io::Interrupted&) {
-        std::lock_guard lock(mutex);
-        if (!stop) stop = std::current_exception();
-        changed.notify_all();
-        return;
-      } catch (const io::InputError& error) {
-        std::lock_guard lock(mutex);
-        try {
-          expanded_error(spec, run, error);
-        } catch (const io::InputError&) {
-          if (!stop) stop = std::current_exception();
+    try {
+      while (true) {
+        std::size_t i = 0;
+        std::string text;
+        {
+          std::unique_lock lock(mutex);
+          changed.wait(lock, [&] { return stop || next >= runs.size() || next < written + window; });
+          if (stop || next >= runs.size()) return;
+          i = next++;
+          text = expanded_scenario(spec, runs[i]);  // under the lock: the base documents are shared
         }
+        const RunSpec& run = runs[i];
+        RunResult result;
+        try {
+          const fs::path scenario = staging / "scenarios" / (run.id + ".yaml");
+          io::write_file_atomically(scenario, text);
+          runner::RunOptions options;
+          options.output_dir = staging / "runs" / run.id;
+          options.trace = traces;
+          runner::run_scenario_file(scenario, options);
+          result = read_run_summary(options.output_dir / "summary.json");
+        } catch (const io::InputError& error) {
+          stop_with(std::make_exception_ptr(expanded_error(spec, run, error)));
+          return;
+        } catch (const io::Interrupted&) {
+          throw;
+        } catch (const std::exception& error) {  // this run failed (e.g. its folder): the others go on
+          result.status = RunStatus::failed;
+          result.message = error.what();
+          result.figures.fill(std::numeric_limits<double>::quiet_NaN());
+        }
+        std::lock_guard lock(mutex);
+        done.emplace(i, std::move(result));
         changed.notify_all();
-        return;
-      } catch (const std::exception& error) {
-        result.status = RunStatus::failed;
-        result.message = error.what();
-        result.figures.fill(std::numeric_limits<double>::quiet_NaN());
       }
-      std::lock_guard lock(mutex);
-      done.emplace(i, std::move(result));
-      changed.notify_all();
+    } catch (...) {  // an interruption, or a failure outside a run
+      stop_with(std::current_exception());
     }
   };
 
@@ -268,12 +271,7 @@ SweepReport run_sweep(const fs::path& sweep_file, const SweepOptions& options) {
     for (const fs::path& file : write_results(spec, table, staging / "results")) {
       report.files.push_back(folder.target() / "results" / file.filename());
     }
-  }
-  // The failed runs, from the table just written (each row says why).
-  std::ifstream table_json(staging / "results" / "table.json");
-  for (const auto& row : nlohmann::json::parse(table_json).at("runs")) {
-    if (row.at("status") == "failed") report.failed.push_back(row.at("id").get<std::string>() + ": " +
-                                                              row.value("message", std::string()));
+    report.failed = table.failed();
   }
   io::throw_if_interrupted();
   folder.commit();
@@ -297,7 +295,7 @@ SweepReport plan_sweep(const fs::path& sweep_file, const PlanOptions& options) {
     try {
       runner::validate_scenario_file(scenario);
     } catch (const io::InputError& error) {
-      expanded_error(spec, run, error);
+      throw expanded_error(spec, run, error);
     }
     std::string line = shell_word(options.tss_executable.string()) + " run " +
                        shell_word((final_dir / "scenarios" / (run.id + ".yaml")).string()) + " -o " +
@@ -353,16 +351,15 @@ SweepReport collect_sweep(const fs::path& plan_dir) {
       } catch (const std::runtime_error& error) {
         result.status = RunStatus::failed;
         result.message = error.what();
-        report.failed.push_back(run.id + ": " + error.what());
       }
-    } else {
-      report.missing.push_back(run.id);
     }
     table.add(run, result);
   }
   for (const fs::path& file : write_results(plan.spec, table, folder.staging())) {
     report.files.push_back(folder.target() / file.filename());
   }
+  report.failed = table.failed();
+  report.missing = table.missing();
   io::throw_if_interrupted();
   folder.commit();
   return report;

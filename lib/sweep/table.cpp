@@ -150,7 +150,7 @@ void Table::add(const RunSpec& run, const RunResult& result) {
   csv_.write(line + "\n");
   json_.write(json + "}");
   first_row_ = false;
-  if (result.status == RunStatus::failed) failed_.push_back(run.id);
+  if (result.status == RunStatus::failed) failed_.push_back(run.id + ": " + result.message);
   if (result.status == RunStatus::missing) missing_.push_back(run.id);
   kept_.push_back({run.base, run.values, result.figures});
 }
@@ -187,7 +187,9 @@ std::vector<std::filesystem::path> Table::finish() {
     for (std::size_t i = 0; i < ids.size(); ++i) out += (i ? ", " : "") + io::json_escape(ids[i]);
     return out + "]";
   };
-  json_.write("\n],\n\"failed\": " + list(failed_) + ",\n\"missing\": " + list(missing_) +
+  std::vector<std::string> failed_ids;
+  for (const std::string& entry : failed_) failed_ids.push_back(entry.substr(0, entry.find(": ")));
+  json_.write("\n],\n\"failed\": " + list(failed_ids) + ",\n\"missing\": " + list(missing_) +
               ",\n\"statistics\": " + stats.str() + "\n}\n");
   csv_.commit();
   json_.commit();

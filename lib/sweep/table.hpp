@@ -58,6 +58,8 @@ class Table {
     std::array<double, kFigureCount> figures;
   };
   const std::vector<Kept>& kept() const { return kept_; }
+  const std::vector<std::string>& failed() const { return failed_; }    // "id: why", run order
+  const std::vector<std::string>& missing() const { return missing_; }  // ids, run order
 
  private:
   const SweepSpec& spec_;

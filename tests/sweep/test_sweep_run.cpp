@@ -166,6 +166,12 @@ TEST(SweepRun, PlanRunsWithGnuParallelAndCollectsTheSameTable) {
   EXPECT_TRUE(table.at("runs").at(3).at("torque_excess").is_null());
   EXPECT_EQ(table.at("statistics").at("short-scaled").at("runs"), 2);
   EXPECT_EQ(table.at("statistics").at("short-scaled").at("torque_excess").at("count"), 1);
+  // A summary that does not read is a failed run.
+  w.dir.write("plan/runs/0000-short-noscale/summary.json", "{\"name\": ");
+  const test::ShellResult failed = test::shell(tss("sweep --collect " + plan.string()));
+  EXPECT_EQ(failed.status, 1) << failed.output;
+  EXPECT_NE(failed.output.find("FAILED    0000-short-noscale: "), std::string::npos) << failed.output;
+  EXPECT_EQ(read_json(plan / "results" / "table.json").at("failed"), json::array({"0000-short-noscale"}));
 }
 
 TEST(SweepRun, BadInputIsALocatedExit2) {
