@@ -49,6 +49,16 @@ std::string shell_word(const std::string& text) {
   return out + "'";
 }
 
+// Slurm reads #SBATCH lines without a shell: a job name of plain characters only.
+std::string job_name(const std::string& sweep_name) {
+  std::string out = "tss-";
+  for (const char c : sweep_name) {
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
+    out += plain ? c : '_';
+  }
+  return out;
+}
+
 // An expanded scenario that does not read is a problem of the sweep file: reported at its axes.
 io::InputError expanded_error(const SweepSpec& spec, const RunSpec& run, const io::InputError& error) {
   return io::InputError(spec.axes_where, "axes", "run " + run.id + ": the expanded scenario does not read: " + error.what());
@@ -312,7 +322,7 @@ SweepReport plan_sweep(const fs::path& sweep_file, const PlanOptions& options) {
       "# Slurm job array over jobs.txt (written by tss sweep --plan): array task i runs line i.\n"
       "# Submit with: sbatch " + shell_word((final_dir / "sbatch.sh").string()) + "\n"
       "# (Slurm's MaxArraySize, 1001 by default, may need raising for more jobs.)\n"
-      "#SBATCH --job-name=" + shell_word("tss-" + spec.name) + "\n"
+      "#SBATCH --job-name=" + job_name(spec.name) + "\n"
       "#SBATCH --array=1-" + count + "\n"
       "#SBATCH --ntasks=1\n"
       "#SBATCH --cpus-per-task=1\n"

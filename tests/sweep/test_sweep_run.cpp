@@ -143,11 +143,16 @@ TEST(SweepRun, PlanRunsWithGnuParallelAndCollectsTheSameTable) {
   const std::string sbatch = test::read_file(plan / "sbatch.sh");
   ASSERT_TRUE(std::regex_search(sbatch, match, std::regex("#SBATCH --array=1-([0-9]+)\n")));
   EXPECT_EQ(match[1], "4");
+  EXPECT_NE(sbatch.find("#SBATCH --job-name=tss-e2e\n"), std::string::npos) << sbatch;
   // Array task 2 runs job line 2 (run 0001).
   const test::ShellResult task = test::shell("SLURM_ARRAY_TASK_ID=2 bash " + (plan / "sbatch.sh").string());
   ASSERT_EQ(task.status, 0) << task.output;
   EXPECT_TRUE(fs::exists(plan / "runs" / "0001-short-noscale" / "summary.json"));
-  // The rest with GNU parallel, two at a time, the jobs file as it is.
+  // Line 1 with xargs, each line one sh -c command.
+  const test::ShellResult first = test::shell("head -n 1 " + (plan / "jobs.txt").string() + " | xargs -d '\\n' -n 1 -P 2 sh -c");
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_TRUE(fs::exists(plan / "runs" / "0000-short-noscale" / "summary.json"));
+  // All of them with GNU parallel, two at a time, the jobs file as it is.
   const test::ShellResult ran = test::shell("parallel --will-cite -j 2 < " + (plan / "jobs.txt").string());
   ASSERT_EQ(ran.status, 0) << ran.output;
   const test::ShellResult collected = test::shell(tss("sweep --collect " + plan.string()));
