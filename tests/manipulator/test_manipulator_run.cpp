@@ -143,6 +143,27 @@ TEST(ManipulatorRun, SameScenarioGivesTheSameTraceBitForBit) {
   EXPECT_EQ(differing, 0);
 }
 
+// motion_time is the first sample with u within 1e-4 (1 + u_f) of the path's end, read off the
+// trace; a run that ends before (duration shorter than the time law) has none (NaN, JSON null).
+TEST(ManipulatorRun, MotionTimeIsWhenTheParameterReachesTheEnd) {
+  const auto s = testing::load_scenario("motion-time", testing::planar2_yaml());
+  const auto run = run_manipulator(s);
+  const double u_f = s.path->length();
+  const std::size_t u = run.trace.column_index("u");
+  double expected = std::nan("");
+  for (std::size_t r = 0; r < run.trace.row_count() && std::isnan(expected); ++r) {
+    if (run.trace.at(r, u) >= u_f - 1e-4 * (1 + u_f)) expected = run.trace.at(r, 0);
+  }
+  EXPECT_EQ(run.summary.motion_time, expected);
+  EXPECT_GT(expected, 1.55);  // the quintic law ends at 0.1 + 1.5 s
+  EXPECT_LE(expected, 1.6);
+  testing::Planar2Options short_run;
+  short_run.duration = 1.0;
+  const auto cut = run_manipulator(testing::load_scenario("motion-cut", testing::planar2_yaml(short_run)));
+  EXPECT_TRUE(std::isnan(cut.summary.motion_time));
+  EXPECT_NE(manipulator_summary_json(cut.summary).find("\"motion_time\": null"), std::string::npos);
+}
+
 TEST(ManipulatorRun, ShippedScenariosRunAndShowFeasibleAndTooFastLaws) {
   const auto dir = testing::source_dir() / "scenarios" / "manipulator";
   for (const char* name : {"planar2-line", "planar2-cyclic", "puma560-spline"}) {

@@ -152,6 +152,7 @@ TEST(SweepRun, PlanRunsWithGnuParallelAndCollectsTheSameTable) {
   const test::ShellResult first = test::shell("head -n 1 " + (plan / "jobs.txt").string() + " | xargs -d '\\n' -n 1 -P 2 sh -c");
   ASSERT_EQ(first.status, 0) << first.output;
   EXPECT_TRUE(fs::exists(plan / "runs" / "0000-short-noscale" / "summary.json"));
+  EXPECT_FALSE(fs::exists(plan / "runs" / "0000-short-noscale" / "trace.csv"));  // tss run --no-trace
   // All of them with GNU parallel, two at a time, the jobs file as it is.
   const test::ShellResult ran = test::shell("parallel --will-cite -j 2 < " + (plan / "jobs.txt").string());
   ASSERT_EQ(ran.status, 0) << ran.output;
