@@ -20,22 +20,6 @@ constexpr Figure kPlotted[] = {Figure::velocity_excess, Figure::acceleration_exc
                                Figure::torque_excess,   Figure::torque_rate_excess,  Figure::motion_time,
                                Figure::tracking_error};
 
-// One box: whiskers min to max, box between the quartiles, the median across it. Drawn as an
-// outline polyline (retracing its whiskers, so no line crosses the box) and a median segment.
-struct Box {
-  double centre, half_width;
-  Statistics s;
-  double q1, q3;
-};
-
-double quantile_of(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  const double position = q * static_cast<double>(values.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
-}
-
 // Groups of runs, each drawn as one box per base at a position on the x axis.
 struct Group {
   double x;
@@ -82,10 +66,14 @@ class BoxFigure {
   }
 
  private:
+  // One box: whiskers min to max, box between the quartiles, the median across it. Drawn as an
+  // outline polyline (retracing its whiskers, so no line crosses the box) and a median segment.
   void add_box(render::Panel& panel, double c, double w, const std::vector<double>& values, std::size_t base,
                const std::string& name) {
     const Statistics s = statistics(values);
-    const double q1 = quantile_of(values, 0.25), q3 = quantile_of(values, 0.75);
+    std::vector<double> sorted = values;
+    std::sort(sorted.begin(), sorted.end());
+    const double q1 = quantile(sorted, 0.25), q3 = quantile(sorted, 0.75);
     std::vector<double>& ox = store_.emplace_back(std::vector<double>{c, c, c - w, c - w, c, c, c, c + w, c + w, c});
     std::vector<double>& oy = store_.emplace_back(std::vector<double>{s.min, q1, q1, q3, q3, s.max, q3, q3, q1, q1});
     std::vector<double>& mx = store_.emplace_back(std::vector<double>{c - w, c + w});

@@ -100,21 +100,22 @@ RunResult read_run_summary(const std::filesystem::path& file) {
   return result;
 }
 
+double quantile(const std::vector<double>& sorted, double q) {
+  const double position = q * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
 Statistics statistics(std::vector<double> values) {
   std::erase_if(values, [](double v) { return !std::isfinite(v); });
   Statistics out;
   out.count = static_cast<long>(values.size());
   if (values.empty()) return out;
   std::sort(values.begin(), values.end());
-  const auto quantile = [&](double q) {
-    const double position = q * static_cast<double>(values.size() - 1);
-    const auto below = static_cast<std::size_t>(std::floor(position));
-    const std::size_t above = std::min(below + 1, values.size() - 1);
-    return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
-  };
   out.min = values.front();
-  out.median = quantile(0.5);
-  out.p95 = quantile(0.95);
+  out.median = quantile(values, 0.5);
+  out.p95 = quantile(values, 0.95);
   out.max = values.back();
   return out;
 }

@@ -41,6 +41,8 @@ struct Statistics {
   double min = 0, median = 0, p95 = 0, max = 0;
 };
 Statistics statistics(std::vector<double> values);
+// The q-quantile of sorted (not empty) values, by the same interpolation.
+double quantile(const std::vector<double>& sorted, double q);
 
 class Table {
  public:
