@@ -7,7 +7,7 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
-#include "control/mujoco_ptr.hpp"
+#include "mujoco_model/mujoco_ptr.hpp"
 #include "io/input_error.hpp"
 #include "scenario_files.hpp"
 #include "simulation/manipulator_run.hpp"
@@ -21,7 +21,7 @@ using testing::planar2_yaml;
 using testing::replace;
 
 TEST(TorqueDisturbance, StepsAddUpFromTheirTime) {
-  simulation::DisturbanceSettings settings;
+  scenario::DisturbanceSettings settings;
   settings.steps = {{0.5, 1, 2.0}, {0.7, 1, -0.5}, {0.6, 0, 1.0}};
   simulation::TorqueDisturbance d(settings, 2, 0.1);
   Eigen::VectorXd out(2);
@@ -36,8 +36,8 @@ TEST(TorqueDisturbance, StepsAddUpFromTheirTime) {
 // The noise has the stated std at every sample and the lag-one correlation of a first-order
 // low-pass of the stated bandwidth sampled at T: exp(-2 pi B T).
 TEST(TorqueDisturbance, NoiseHasItsStdAndBandwidth) {
-  simulation::DisturbanceSettings settings;
-  settings.noise = simulation::TorqueNoise{11, {2.0, 0.0}, 20.0};
+  scenario::DisturbanceSettings settings;
+  settings.noise = scenario::TorqueNoise{11, {2.0, 0.0}, 20.0};
   const double T = 0.001;
   simulation::TorqueDisturbance d(settings, 2, T);
   Eigen::VectorXd out(2);
@@ -90,7 +90,7 @@ TEST(TorqueDisturbance, ActsOnThePlantOnlyFromItsTime) {
   const auto scenario = load_scenario("disturbed", disturbed);
   const std::size_t last = a.trace.row_count() - 1;
   const std::size_t q1 = a.trace.column_index("q.1");
-  control::DataPtr data = control::make_data(*scenario.model);
+  mujoco_model::DataPtr data = mujoco_model::make_data(*scenario.model);
   data->qpos[0] = b.trace.at(last, q1);
   data->qpos[1] = b.trace.at(last, q2);
   mj_forward(scenario.model.get(), data.get());
