@@ -29,6 +29,23 @@ void Plant::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
 }
 
 void Plant::advance(const Eigen::VectorXd& tau) {
+  command(tau);
+  for (int k = 0; k < substeps_; ++k) mj_step(model_.get(), data_.get());
+  read_state();
+}
+
+void Plant::advance(const Eigen::VectorXd& tau, const Eigen::VectorXd& external) {
+  command(tau);
+  // On a joint without a motor qfrc_applied already holds the commanded torque: add to it.
+  for (int i = 0; i < model_->nv; ++i) {
+    const bool motor = actuation_.joints[static_cast<std::size_t>(i)].motor >= 0;
+    data_->qfrc_applied[i] = motor ? external[i] : data_->qfrc_applied[i] + external[i];
+  }
+  for (int k = 0; k < substeps_; ++k) mj_step(model_.get(), data_.get());
+  read_state();
+}
+
+void Plant::command(const Eigen::VectorXd& tau) {
   for (int i = 0; i < model_->nv; ++i) {
     const mujoco_model::JointActuation& a = actuation_.joints[static_cast<std::size_t>(i)];
     if (a.motor >= 0) {
@@ -37,13 +54,6 @@ void Plant::advance(const Eigen::VectorXd& tau) {
       data_->qfrc_applied[i] = tau[i];
     }
   }
-  for (int k = 0; k < substeps_; ++k) mj_step(model_.get(), data_.get());
-  read_state();
-}
-
-void Plant::advance(const Eigen::VectorXd& tau, const Eigen::VectorXd& external) {
-  for (int i = 0; i < model_->nv; ++i) data_->qfrc_applied[i] = external[i];
-  advance(tau);
 }
 
 void Plant::read_state() {

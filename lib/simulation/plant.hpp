@@ -32,6 +32,8 @@ class Plant {
   const mjData& data() const { return *data_; }
 
  private:
+  // The commanded torques: a joint's motor control, or qfrc_applied on a joint without one.
+  void command(const Eigen::VectorXd& tau);
   void read_state();
 
   mujoco_model::ModelPtr model_;
