@@ -22,6 +22,7 @@
 #include "scaling/scaling_settings.hpp"
 #include "schedule/schedule.hpp"
 #include "scenario/common.hpp"
+#include "scenario/disturbance_settings.hpp"
 #include "sensor/sensor_settings.hpp"
 
 namespace tss::scenario {
@@ -44,6 +45,7 @@ struct ManipulatorScenario {
   // limits: in force from t = 0; then a row per limit_changes entry, in force from its t on.
   schedule::Schedule<scaling::JointLimits> limits;
   Eigen::VectorXd initial;               // initial joint positions [rad], at rest
+  DisturbanceSettings disturbance;  // external torque on the plant; empty: none
   bool scaling = false;                  // true: the TSS scales the time law
   scaling::ScalingSettings scaling_settings{scaling::ScalingMethod::reactive, {100, 1000, 1e5, 1, 10}, 8};
 

@@ -21,6 +21,9 @@ class Plant {
   // Holds the joint torques tau [N m] for one control period, through each joint's motor or as a
   // generalised force (mujoco_model/model_layout.hpp). Allocates nothing.
   void advance(const Eigen::VectorXd& tau);
+  // The same with an external joint torque [N m] (qfrc_applied) held over the period too: a
+  // disturbance the controller does not know. Allocates nothing.
+  void advance(const Eigen::VectorXd& tau, const Eigen::VectorXd& external);
 
   double time() const { return data_->time; }                  // [s]
   const Eigen::VectorXd& position() const { return position_; }  // q [rad]
@@ -29,6 +32,8 @@ class Plant {
   const mjData& data() const { return *data_; }
 
  private:
+  // The commanded torques: a joint's motor control, or qfrc_applied on a joint without one.
+  void command(const Eigen::VectorXd& tau);
   void read_state();
 
   mujoco_model::ModelPtr model_;
