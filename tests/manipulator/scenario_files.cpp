@@ -1,3 +1,5 @@
+#include <gtest/gtest.h>
+
 #include "scenario_files.hpp"
 
 #include <cstdio>
@@ -66,6 +68,25 @@ std::filesystem::path write_scenario(const std::string& name, const std::string&
 scenario::ManipulatorScenario load_scenario(const std::string& name, const std::string& text) {
   const std::filesystem::path file = write_scenario(name, text);
   return scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
+}
+
+io::InputError error_of(const std::string& name, const std::string& text) {
+  try {
+    load_scenario(name, text);
+  } catch (const io::InputError& error) {
+    return error;
+  }
+  ADD_FAILURE() << name << ": no InputError";
+  return io::InputError({}, "", "none");
+}
+
+void expect_error(const std::string& name, const std::string& text, const std::string& key, int line,
+                  const std::string& message_part) {
+  const io::InputError e = error_of(name, text);
+  EXPECT_EQ(e.key(), key) << e.what();
+  EXPECT_EQ(e.where().line, line) << e.what();
+  EXPECT_EQ(e.where().file, write_scenario(name, text).string()) << e.what();
+  EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
 }
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {

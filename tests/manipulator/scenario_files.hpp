@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "io/input_error.hpp"
 #include "scenario/manipulator_scenario.hpp"
 
 namespace tss::testing {
@@ -27,6 +28,13 @@ std::string planar2_yaml(const Planar2Options& options = {});
 std::filesystem::path write_scenario(const std::string& name, const std::string& text);
 // Writes then reads the scenario (throws io::InputError like the real reader).
 scenario::ManipulatorScenario load_scenario(const std::string& name, const std::string& text);
+
+// Reads text as a scenario and returns the InputError it must raise (a test failure if none).
+io::InputError error_of(const std::string& name, const std::string& text);
+
+// Expects reading text to fail at key and line with a message containing message_part.
+void expect_error(const std::string& name, const std::string& text, const std::string& key, int line,
+                  const std::string& message_part);
 
 // Replaces the first occurrence of from (which must exist) by to.
 std::string replace(std::string text, const std::string& from, const std::string& to);

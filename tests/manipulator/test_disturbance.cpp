@@ -16,6 +16,7 @@
 namespace tss {
 namespace {
 
+using testing::error_of;
 using testing::load_scenario;
 using testing::planar2_yaml;
 using testing::replace;
@@ -103,23 +104,10 @@ TEST(TorqueDisturbance, ActsOnThePlantOnlyFromItsTime) {
   EXPECT_NEAR(found[1], expected[1], 0.02 * expected.norm()) << found.transpose() << " vs " << expected.transpose();
 }
 
-io::InputError error_of(const std::string& name, const std::string& text) {
-  try {
-    load_scenario(name, text);
-  } catch (const io::InputError& error) {
-    return error;
-  }
-  ADD_FAILURE() << name << ": no InputError";
-  return io::InputError({}, "", "none");
-}
 
 void expect_error(const std::string& block, const std::string& key, int line, const std::string& words) {
   const std::string text = replace(planar2_yaml(), "scaling: false", block + "\nscaling: false");
-  const io::InputError e = error_of(key, text);
-  EXPECT_EQ(e.key(), key) << e.what();
-  EXPECT_EQ(e.where().line, line) << e.what();
-  EXPECT_EQ(e.where().file, testing::write_scenario(key, text).string()) << e.what();
-  EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  testing::expect_error(key, text, key, line, words);
 }
 
 TEST(TorqueDisturbance, ReadingErrorsNameLineAndKey) {

@@ -11,29 +11,13 @@
 namespace tss {
 namespace {
 
+using testing::error_of;
+using testing::expect_error;
 using testing::load_scenario;
 using testing::planar2_yaml;
 using testing::replace;
 
-// Reads text as a scenario and returns the InputError it must raise.
-io::InputError error_of(const std::string& name, const std::string& text) {
-  try {
-    load_scenario(name, text);
-  } catch (const io::InputError& error) {
-    return error;
-  }
-  ADD_FAILURE() << name << ": no InputError";
-  return io::InputError({}, "", "none");
-}
 
-void expect_error(const std::string& name, const std::string& text, const std::string& key, int line,
-                  const std::string& message_part) {
-  const io::InputError e = error_of(name, text);
-  EXPECT_EQ(e.key(), key) << e.what();
-  EXPECT_EQ(e.where().line, line) << e.what();
-  EXPECT_EQ(e.where().file, testing::write_scenario(name, text).string()) << e.what();
-  EXPECT_NE(std::string(e.what()).find(message_part), std::string::npos) << e.what();
-}
 
 TEST(ManipulatorScenario, ReadsAValidScenario) {
   const auto s = load_scenario("valid", planar2_yaml());

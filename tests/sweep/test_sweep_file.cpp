@@ -73,8 +73,8 @@ TEST(SweepFile, ExpandedScenarioHoldsTheAxisValues) {
     EXPECT_EQ(s.sensor.seed, 42u);
     EXPECT_EQ(s.sensor.noise_std[1], 3 * base.sensor.noise_std[1]);
     EXPECT_EQ(s.controller.mass_scale, 1.25);
-    EXPECT_EQ(s.limits.torque[0].second, 0.5 * base.limits.torque[0].second);
-    EXPECT_EQ(s.limits.jerk[1].first, 0.5 * base.limits.jerk[1].first);
+    EXPECT_EQ(s.limits.at(0).torque_max[0], 0.5 * base.limits.at(0).torque_max[0]);
+    EXPECT_EQ(s.limits.at(0).jerk_min[1], 0.5 * base.limits.at(0).jerk_min[1]);
     EXPECT_DOUBLE_EQ(s.time_law->end_time(), 0.1 + 0.4 / 2);
     EXPECT_EQ(s.disturbance.empty(), run.values[5] == 0);
     EXPECT_EQ(s.model_file, std::filesystem::path(TSS_SOURCE_DIR "/models/planar2.xml"));
