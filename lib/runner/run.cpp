@@ -88,6 +88,7 @@ ScenarioRun run_loaded(const LoadedScenario& loaded, io::TraceSink& sink) {
           [&](const scenario::ManipulatorScenario& s) {
             const simulation::ManipulatorRunResult run =
                 simulation::run_manipulator(s, s.scaling ? simulation::make_trajectory_scaling(s) : nullptr, sink);
+            out.notes = run.summary.notes;
             return simulation::manipulator_summary_json(run.summary);
           }},
       loaded.scenario);
@@ -147,9 +148,6 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
                           megabytes(free) + " are free where " + dir.string() + " goes");
   }
   RunReport report{loaded.header().name, dir, {}, {}};
-  if (const auto* m = std::get_if<scenario::ManipulatorScenario>(&loaded.scenario); m && !m->model_note.empty()) {
-    report.notes.push_back(m->model_note);
-  }
   const std::filesystem::path& staging = folder.staging();
   ScenarioRun run;
   {
@@ -166,6 +164,7 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
       run.decimated = envelope.decimated();
     }
   }
+  report.notes = run.notes;
   if (options.trace) report.files.push_back(dir / "trace.csv");
   io::write_file_atomically(staging / "summary.json", run.summary_json);
   report.files.push_back(dir / "summary.json");

@@ -27,13 +27,14 @@ struct ScenarioRun {
   std::string summary_json;
   long samples = 0;        // rows the run made (trace may hold fewer when decimated)
   bool decimated = false;  // trace is an io::EnvelopeTraceSink envelope, not every row
+  std::vector<std::string> notes;  // what the run ignored or cannot hold (summary.json has them too)
 };
 
 struct RunReport {
   std::string name;
   std::filesystem::path output_dir;
   std::vector<std::filesystem::path> files;  // written, in order
-  std::vector<std::string> notes;            // what the run ignored (summary.json has them too)
+  std::vector<std::string> notes;            // what the run ignored or cannot hold (summary.json has them too)
 };
 
 // A scenario file read and checked once (its kind's reader, and the trace size limit), not

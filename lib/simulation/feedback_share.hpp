@@ -8,6 +8,9 @@
 // untouched) and the estimator run for `samples` periods; per joint, the largest |tau - tau_0|
 // and |(tau_k - tau_{k-1}) / T|, tau_0 the holding torque without noise.
 
+#include <string>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "scenario/manipulator_scenario.hpp"
@@ -20,5 +23,10 @@ struct FeedbackShare {
 };
 
 FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& scenario, int samples = 2000);
+
+// One line per joint where that share alone already exceeds a limit in force at t = 0 (half the
+// torque range, or the smaller torque-rate bound): no TSS can hold that limit with this noise and
+// these gains, and the run says so instead of failing silently.
+std::vector<std::string> feedback_share_notes(const scenario::ManipulatorScenario& scenario);
 
 }  // namespace tss::simulation

@@ -9,6 +9,7 @@
 #include "io/json.hpp"
 #include "io/trace_columns.hpp"
 #include "simulation/closed_loop.hpp"
+#include "simulation/feedback_share.hpp"
 
 namespace tss::simulation {
 
@@ -72,6 +73,7 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   summary.max_tracking_error.assign(static_cast<std::size_t>(n), 0.0);
   summary.saturated_samples.assign(static_cast<std::size_t>(n), 0);
   if (!scenario.model_note.empty()) summary.notes.push_back(scenario.model_note);
+  for (std::string& note : feedback_share_notes(scenario)) summary.notes.push_back(std::move(note));
 
   ClosedLoop loop(scenario, std::move(source));
   const auto& torque_min = loop.controller().torque_min();

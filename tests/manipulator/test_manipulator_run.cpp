@@ -196,6 +196,26 @@ TEST(ManipulatorRun, ControlPeriodAllocatesNothing) {
   EXPECT_EQ(allocations.load() - before, 0);
 }
 
+// Where the feedback of the sensor noise alone takes more than a limit, the run says so (a
+// note in the summary naming the joint and the limit); with the shipped noise it does not.
+TEST(ManipulatorRun, FeedbackShareBeyondALimitIsReported) {
+  testing::Planar2Options quiet, noisy;
+  quiet.noise_std = 5e-5;
+  quiet.jerk_psd = "[100, 100]";
+  noisy.noise_std = 2e-3;
+  noisy.jerk_psd = "[1.0e6, 1.0e6]";
+  const auto fine = run_manipulator(testing::load_scenario("share-quiet", testing::planar2_yaml(quiet)));
+  EXPECT_TRUE(fine.summary.notes.empty()) << fine.summary.notes.front();
+  const auto loud = run_manipulator(testing::load_scenario("share-noisy", testing::planar2_yaml(noisy)));
+  ASSERT_FALSE(loud.summary.notes.empty());
+  bool rate_note = false;
+  for (const std::string& note : loud.summary.notes) {
+    rate_note |= note.rfind("joint 1: ", 0) == 0 && note.find("torque-rate limit (1500 N m/s)") != std::string::npos;
+  }
+  EXPECT_TRUE(rate_note) << loud.summary.notes.front();
+  EXPECT_NE(simulation::manipulator_summary_json(loud.summary).find(loud.summary.notes.front()), std::string::npos);
+}
+
 TEST(ManipulatorRun, SummaryJsonNamesEveryLimit) {
   const auto result = run_manipulator(testing::load_scenario("json", testing::planar2_yaml()));
   const std::string json = simulation::manipulator_summary_json(result.summary);
