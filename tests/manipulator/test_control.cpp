@@ -15,7 +15,12 @@ using control::InverseDynamicsController;
 
 struct Puma {
   mujoco_model::ModelPtr model = mujoco_model::load_model(testing::model_path("puma560"));
-  control::ControllerSettings settings{std::vector<double>(6, 900.0), std::vector<double>(6, 60.0), 1.0};
+  control::ControllerSettings settings = [] {
+    control::ControllerSettings s;
+    s.kp.assign(6, 900.0);
+    s.kd.assign(6, 60.0);
+    return s;
+  }();
 };
 
 Eigen::VectorXd pose(std::initializer_list<double> v) {
