@@ -70,7 +70,10 @@ ModelActuation model_actuation(const mjModel& m) {
   if (!out.ignored.empty()) {
     out.note = "ignored (not a motor on one joint; the controller's torques go through motors or as "
                "generalised forces):";
-    for (const int k : out.ignored) out.note += " " + actuator_label(m, k);
+    for (const int k : out.ignored) {
+      out.note += ' ';  // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on " " + s
+      out.note += actuator_label(m, k);
+    }
   }
   return out;
 }

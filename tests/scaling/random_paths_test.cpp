@@ -44,7 +44,8 @@ void check_run(const scenario::ManipulatorScenario& s, const io::Trace& t, Worst
   int last_sign = 0;
   for (std::size_t k = 0; k < t.row_count(); ++k) {
     for (Eigen::Index i = 0; i < n; ++i) {
-      const std::string joint = "." + std::to_string(i + 1);
+      std::string joint = ".";  // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "." + s
+      joint += std::to_string(i + 1);
       const auto excess = [&](const std::string& column, double lower, double upper) {
         const double v = t.at(k, col(column + joint));
         return std::max(v - upper, lower - v) / std::max(std::abs(lower), std::abs(upper));
