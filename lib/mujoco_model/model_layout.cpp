@@ -7,18 +7,20 @@ namespace tss::mujoco_model {
 
 namespace {
 
-std::string joint_label(const mjModel& m, int i) {
-  const char* name = mj_id2name(&m, mjOBJ_JOINT, i);
-  std::string label = "joint " + std::to_string(i + 1);
-  if (name != nullptr && *name != '\0') label += " ('" + std::string(name) + "')";
-  return label;
+// "joint 2 ('elbow')": the 1-based index, and the model's name where it has one.
+std::string label(const mjModel& m, mjtObj type, const char* what, int index) {
+  const char* name = mj_id2name(&m, type, index);
+  std::string text = what;
+  text += ' ';
+  text += std::to_string(index + 1);
+  if (name != nullptr && *name != '\0') text += " ('" + std::string(name) + "')";
+  return text;
 }
 
-std::string actuator_label(const mjModel& m, int k) {
-  const char* name = mj_id2name(&m, mjOBJ_ACTUATOR, k);
-  std::string label = "actuator " + std::to_string(k + 1);
-  if (name != nullptr && *name != '\0') label += " ('" + std::string(name) + "')";
-  return label;
+// Narrows [lo, hi] to the range spanned by a and b (a scaled range whose sign may flip).
+void narrow(double& lo, double& hi, double a, double b) {
+  lo = std::max(lo, std::min(a, b));
+  hi = std::min(hi, std::max(a, b));
 }
 
 // A motor: on one joint, force = gain * ctrl with no bias, no activation dynamics.
@@ -38,7 +40,7 @@ void check_model_layout(const mjModel& m) {
   }
   for (int i = 0; i < m.njnt; ++i) {
     if (m.jnt_type[i] != mjJNT_HINGE && m.jnt_type[i] != mjJNT_SLIDE) {
-      throw std::invalid_argument(joint_label(m, i) + " is neither a hinge nor a slide");
+      throw std::invalid_argument(label(m, mjOBJ_JOINT, "joint", i) + " is neither a hinge nor a slide");
     }
   }
 }
@@ -57,14 +59,10 @@ ModelActuation model_actuation(const mjModel& m) {
     a.motor = k;
     a.gain = gear * m.actuator_gainprm[mjNGAIN * k];
     if (m.actuator_ctrllimited[k]) {
-      const double lo = a.gain * m.actuator_ctrlrange[2 * k], hi = a.gain * m.actuator_ctrlrange[2 * k + 1];
-      a.torque_min = std::max(a.torque_min, std::min(lo, hi));
-      a.torque_max = std::min(a.torque_max, std::max(lo, hi));
+      narrow(a.torque_min, a.torque_max, a.gain * m.actuator_ctrlrange[2 * k], a.gain * m.actuator_ctrlrange[2 * k + 1]);
     }
     if (m.actuator_forcelimited[k]) {
-      const double lo = gear * m.actuator_forcerange[2 * k], hi = gear * m.actuator_forcerange[2 * k + 1];
-      a.torque_min = std::max(a.torque_min, std::min(lo, hi));
-      a.torque_max = std::min(a.torque_max, std::max(lo, hi));
+      narrow(a.torque_min, a.torque_max, gear * m.actuator_forcerange[2 * k], gear * m.actuator_forcerange[2 * k + 1]);
     }
   }
   if (!out.ignored.empty()) {
@@ -72,7 +70,7 @@ ModelActuation model_actuation(const mjModel& m) {
                "generalised forces):";
     for (const int k : out.ignored) {
       out.note += ' ';  // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on " " + s
-      out.note += actuator_label(m, k);
+      out.note += label(m, mjOBJ_ACTUATOR, "actuator", k);
     }
   }
   return out;

@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include "path/path.hpp"
+
 namespace tss::scaling {
 
 // The controller's Coulomb friction compensation on the desired joint velocity,
@@ -26,6 +28,16 @@ struct CoulombFriction {
   // d/dt F_i along a motion with joint velocity dq and acceleration ddq.
   double rate(Eigen::Index i, double dq, double ddq) const {
     return std::abs(dq) < velocity ? torque[i] / velocity * ddq : 0.0;
+  }
+  // Adds F and dF/dt along the path at (u', u'') to a torque and its rate: the joint velocity is
+  // f' u', its acceleration f'' u'^2 + f' u''.
+  void add_along_path(const path::PathPoint& p, double du, double ddu, Eigen::VectorXd& tau,
+                      Eigen::VectorXd& tau_rate) const {
+    for (Eigen::Index i = 0; i < tau.size(); ++i) {
+      const double dq = p.df[i] * du;
+      tau[i] += at(i, dq);
+      tau_rate[i] += rate(i, dq, p.ddf[i] * du * du + p.df[i] * ddu);
+    }
   }
 };
 

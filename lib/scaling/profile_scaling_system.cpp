@@ -129,14 +129,8 @@ BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double dd
   t.b2 = p.b;
   t.b = (p.b * du + p.d) * du + p.c;
   t.b_rate = (p.da + 2 * p.b) * (du * ddu) + ((p.db * du + p.dd) * du + p.dc) * du + p.d * ddu;
-  if (const CoulombFriction* friction = table_.friction()) {
-    // The controller's friction compensation at the desired joint velocity and acceleration.
-    for (Eigen::Index i = 0; i < t.b.size(); ++i) {
-      const double dq = point_.df[i] * du;
-      t.b[i] += friction->at(i, dq);
-      t.b_rate[i] += friction->rate(i, dq, point_.ddf[i] * du * du + point_.df[i] * ddu);
-    }
-  }
+  // The controller's friction compensation at the desired joint velocity and acceleration.
+  if (const CoulombFriction* friction = table_.friction()) friction->add_along_path(point_, du, ddu, t.b, t.b_rate);
   t.b0 = t.b - p.b * (du * du);
   t.r3 = p.db;
   t.r1 = p.dc;

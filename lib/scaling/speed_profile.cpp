@@ -37,6 +37,7 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
   std::vector<JointRow> rows(static_cast<std::size_t>(n));
   path::PathPoint p(n);
   PathTorque t(n);
+  const CoulombFriction* friction_model = table.friction();
 
   for (int i = last - 1; i >= 0; --i) {
     path.evaluate(table.node(i), p);
@@ -58,7 +59,7 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
       for (std::size_t j = 0; j < rows.size(); ++j) {
         const JointRow& r = rows[j];
         // The controller's friction compensation at the joint's velocity f' u'.
-        const double friction = table.friction() ? table.friction()->at(static_cast<Eigen::Index>(j), r.df * speed) : 0.0;
+        const double friction = friction_model ? friction_model->at(static_cast<Eigen::Index>(j), r.df * speed) : 0.0;
         ddu.intersect(r.df, r.ddf * x, r.acc_lo, r.acc_hi);
         ddu.intersect(r.a, r.b * x + r.d * speed + r.c + friction, r.tau_lo, r.tau_hi);
       }

@@ -59,7 +59,6 @@ void TorqueAlongPathBuilder::build(const PathPoint& p, double du, double ddu, co
   w_ = p.ddf * (du * du) + st.feedback;
   out.b.noalias() = M_ * w_;
   out.b += h_;
-  const CoulombFriction* friction = model.coulomb_friction();
 
   // tau' = a u''' + b_rate: the explicit part, then the model's own rate along the motion.
   jerk_ = p.dddf * (du * du * du) + p.ddf * (3 * du * ddu) + st.feedback_rate;
@@ -73,14 +72,8 @@ void TorqueAlongPathBuilder::build(const PathPoint& p, double du, double ddu, co
   dq_ = st.dq - dt * st.ddq;
   model.inverse_dynamics(q_, dq_, w_, tau_minus_);
   out.b_rate += (tau_ - tau_minus_) / (2 * dt);
-  if (friction != nullptr) {
-    // At the desired joint velocity f' u' and acceleration f'' u'^2 + f' u''.
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double dq = p.df[i] * du;
-      out.b[i] += friction->at(i, dq);
-      out.b_rate[i] += friction->rate(i, dq, p.ddf[i] * du * du + p.df[i] * ddu);
-    }
-  }
+  // The controller's friction compensation at the desired joint velocity and acceleration.
+  if (const CoulombFriction* friction = model.coulomb_friction()) friction->add_along_path(p, du, ddu, out.b, out.b_rate);
 
   // Speed model along the path.
   // The step in u whose Taylor terms each move a joint by at most path_displacement.

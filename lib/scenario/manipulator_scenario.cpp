@@ -221,7 +221,8 @@ void check_initial(const YamlMap& root, const Eigen::VectorXd& q, const mjModel&
 }
 
 // Reads per-joint limits; with `previous`, a limit change: keys left out keep their values.
-scaling::JointLimits read_limits(const YamlMap& limits, long n, const mjModel& model,
+// Torque limits must lie within the motors' ranges.
+scaling::JointLimits read_limits(const YamlMap& limits, long n, const mujoco_model::ModelActuation& actuation,
                                  const scaling::JointLimits* previous) {
   scaling::JointLimits out = previous != nullptr ? *previous : scaling::JointLimits{};
   const auto read = [&](const char* key, Eigen::VectorXd& lower, Eigen::VectorXd& upper, Sign sign) {
@@ -232,7 +233,6 @@ scaling::JointLimits read_limits(const YamlMap& limits, long n, const mjModel& m
   read("jerk", out.jerk_min, out.jerk_max, Sign::zero_inside);
   read("torque", out.torque_min, out.torque_max, Sign::any);
   read("torque_rate", out.torque_rate_min, out.torque_rate_max, Sign::zero_inside);
-  const mujoco_model::ModelActuation actuation = mujoco_model::model_actuation(model);
   for (long i = 0; i < n; ++i) {
     const double lo = out.torque_min[i], hi = out.torque_max[i];
     const mujoco_model::JointActuation& motor = actuation.joints[static_cast<std::size_t>(i)];
@@ -370,20 +370,21 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
   s.time_law = read_time_law(law, s.time_law_type, s.path->length());
   law.finish();
 
-  s.limits.add(0.0, read_limits(root.map("limits"), n, *s.model, nullptr));
+  const mujoco_model::ModelActuation actuation = mujoco_model::model_actuation(*s.model);
+  s.model_note = actuation.note;
+  s.limits.add(0.0, read_limits(root.map("limits"), n, actuation, nullptr));
   // Where the model gives a joint no motor range, the commanded torque saturates at its limit.
   for (Eigen::Index i = 0; i < n; ++i) {
     s.controller.torque_min.push_back(s.limits.at(0).torque_min[i]);
     s.controller.torque_max.push_back(s.limits.at(0).torque_max[i]);
   }
-  s.model_note = mujoco_model::model_actuation(*s.model).note;
   if (root.has("limit_changes")) {
     double last_t = 0;
     for (const YamlMap& row : root.maps("limit_changes")) {
       const double t = row.number("t");
       if (!(t > last_t)) row.fail("t", "limit changes must come after t = 0 and in increasing time");
       last_t = t;
-      s.limits.add(t, read_limits(row, n, *s.model, &s.limits.at(t)));
+      s.limits.add(t, read_limits(row, n, actuation, &s.limits.at(t)));
     }
   } else {
     root.number_or("limit_changes", 0);  // marks the optional key as read
