@@ -65,60 +65,69 @@ void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
 
 void ProfileScalingSystem::plan() {
   planned_disturbance_ = disturbance_;
+  planned_ = effective_;
+  // u never goes back, so the nodes behind the current one are not read again: the pass stops
+  // there (a re-made profile costs the rest of the path, not all of it).
+  const int first = std::max(0, static_cast<int>(std::floor(filter_.state().x / table_.spacing())) - 1);
   // The estimator's high-speed cap (bounds_estimator.hpp (a)) at rest on every node: where the
   // jerk and torque-rate limits leave no room at speed, the profile stays below it.
-  std::vector<double> ceiling(static_cast<std::size_t>(table_.intervals()) + 1);
-  for (int i = 0; i <= table_.intervals(); ++i) {
-    ceiling[static_cast<std::size_t>(i)] = intervals_at(table_.node(i), 0.0, 0.0).speed_cap;
+  ceiling_.resize(static_cast<std::size_t>(table_.intervals()) + 1);
+  for (int i = first; i <= table_.intervals(); ++i) {
+    ceiling_[static_cast<std::size_t>(i)] = intervals_at(table_.node(i), 0.0, 0.0, planned_).speed_cap;
   }
   const BoundsOptions& b = settings_.bounds;
-  profile_.compute(*path_, table_, effective_, ceiling, {settings_.profile_margin, b.max_speed, b.max_acceleration});
-
-  // The target of the speed reference on every node: the largest speed from which the
-  // jerk-limited brake at the node's own S-, U- (at that speed) stays under the profile. A
-  // function of u alone, so that the reference does not move with the filter's own state.
-  const auto nodes = static_cast<std::size_t>(table_.intervals()) + 1;
-  target_x_.assign(nodes, 0.0);
-  for (std::size_t i = 0; i + 1 < nodes; ++i) {
-    const double u = table_.node(static_cast<int>(i)), v = profile_.max_speed(u);
-    // S- at that speed and rest in u''; U- the narrowest of rest, braking and accelerating (the
-    // jerk and torque-rate terms 3 f'' u' u'' and (a' + 2 b) u' u'' move it with u'').
-    filter::Bounds there = intervals_at(u, v, 0.0).bounds;
-    for (const double ddu : {kBrakeShare * there.ddx_min, kBrakeShare * there.ddx_max}) {
-      there.dddx_min = std::max(there.dddx_min, intervals_at(u, v, ddu).bounds.dddx_min);
-    }
-    // The brake from a speed s covers about s tau by time tau, so the largest s that it keeps under
-    // the profile is a fixed point: bisection on s in [0, v] (feasible speeds form an interval),
-    // to 1e-6 of v.
-    double lo = 0, hi = v;
-    if (profile_speed_ahead(u, hi, 0.0, there, kBrakeShare) < hi) {
-      for (int k = 0; k < 20 && hi - lo > 1e-6 * hi; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (profile_speed_ahead(u, mid, 0.0, there, kBrakeShare) >= mid ? lo : hi) = mid;
-      }
-      hi = lo;
-    }
-    const double speed = hi;
-    target_x_[i] = speed * speed;
-  }
-  // Its acceleration along the path, u'' = (d(u'^2)/du) / 2, at the nodes (central differences),
-  // interpolated linearly so that it has no jumps.
-  target_ddu_.assign(nodes, 0.0);
-  const double h = table_.spacing();
-  for (std::size_t i = 1; i + 1 < nodes; ++i) target_ddu_[i] = (target_x_[i + 1] - target_x_[i - 1]) / (4 * h);
-  target_ddu_.front() = (target_x_[1] - target_x_[0]) / (2 * h);
-  target_ddu_.back() = (target_x_[nodes - 1] - target_x_[nodes - 2]) / (2 * h);
+  profile_.compute(*path_, table_, planned_, ceiling_, {settings_.profile_margin, b.max_speed, b.max_acceleration},
+                   first);
+  // The targets of the speed reference are made when first needed (target_x_at): the loop
+  // reaches a node or two per period, so their cost is spread over the motion.
+  target_x_.assign(static_cast<std::size_t>(table_.intervals()) + 1, kNotMade);
 }
 
-std::pair<double, double> ProfileScalingSystem::target_at(double u) const {
+double ProfileScalingSystem::target_x_at(std::size_t i) {
+  double& x = target_x_[i];
+  if (!std::isnan(x)) return x;
+  if (i + 1 == target_x_.size()) return x = 0.0;
+  // The largest speed from which the jerk-limited brake at the node's own S-, U- (at that
+  // speed) stays under the profile. A function of u alone, so that the reference does not move
+  // with the filter's own state; with the limits of when the profile was made.
+  const double u = table_.node(static_cast<int>(i)), v = profile_.max_speed(u);
+  // S- at that speed and rest in u''; U- the narrowest of rest, braking and accelerating (the
+  // jerk and torque-rate terms 3 f'' u' u'' and (a' + 2 b) u' u'' move it with u'').
+  filter::Bounds there = intervals_at(u, v, 0.0, planned_).bounds;
+  for (const double ddu : {kBrakeShare * there.ddx_min, kBrakeShare * there.ddx_max}) {
+    there.dddx_min = std::max(there.dddx_min, intervals_at(u, v, ddu, planned_).bounds.dddx_min);
+  }
+  // The brake from a speed s covers about s tau by time tau, so the largest s that it keeps under
+  // the profile is a fixed point: bisection on s in [0, v] (feasible speeds form an interval),
+  // to 1e-6 of v.
+  double lo = 0, hi = v;
+  if (profile_speed_ahead(u, hi, 0.0, there, kBrakeShare) < hi) {
+    for (int k = 0; k < 20 && hi - lo > 1e-6 * hi; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (profile_speed_ahead(u, mid, 0.0, there, kBrakeShare) >= mid ? lo : hi) = mid;
+    }
+    hi = lo;
+  }
+  return x = hi * hi;
+}
+
+double ProfileScalingSystem::target_ddu_at(std::size_t i) {
+  // u'' = (d(u'^2)/du) / 2 along the target, by central differences (one-sided at the ends).
+  const std::size_t last = target_x_.size() - 1;
+  const std::size_t lo = i == 0 ? 0 : i - 1, hi = i == last ? last : i + 1;
+  return (target_x_at(hi) - target_x_at(lo)) / (2 * static_cast<double>(hi - lo) * table_.spacing());
+}
+
+std::pair<double, double> ProfileScalingSystem::target_at(double u) {
   const double s = std::clamp(u / table_.spacing(), 0.0, static_cast<double>(table_.intervals()));
   const auto i = std::min(static_cast<std::size_t>(s), target_x_.size() - 2);
   const double w = s - static_cast<double>(i);
-  const double x = (1 - w) * target_x_[i] + w * target_x_[i + 1];
-  return {std::sqrt(std::max(0.0, x)), (1 - w) * target_ddu_[i] + w * target_ddu_[i + 1]};
+  // Linear between nodes, in u'^2 and in u'' (so that the acceleration has no jumps).
+  const double x = (1 - w) * target_x_at(i) + w * target_x_at(i + 1);
+  return {std::sqrt(std::max(0.0, x)), (1 - w) * target_ddu_at(i) + w * target_ddu_at(i + 1)};
 }
 
-BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double ddu) {
+BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double ddu, const JointLimits& limits) {
   path_->evaluate(u, point_);
   table_.evaluate(u, path_torque_);
   // The table's torque in the estimator's form (torque_model.hpp): tau = a u'' + b,
@@ -136,7 +145,7 @@ BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double dd
   t.r1 = p.dc;
   t.r1_ddu = p.da + 2 * p.b;
   t.r0 = t.b_rate - t.r3 * (du * du * du) - (t.r1 + t.r1_ddu * ddu) * du;
-  return estimator_.estimate(point_, du, ddu, torque_, effective_);
+  return estimator_.estimate(point_, du, ddu, torque_, limits);
 }
 
 double ProfileScalingSystem::profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds,

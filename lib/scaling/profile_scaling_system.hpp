@@ -29,6 +29,7 @@
 // Pure computation: the dynamics come through DynamicsModel, so no MuJoCo here.
 
 #include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 #include <memory>
@@ -75,15 +76,21 @@ class ProfileScalingSystem final : public path::ParameterSource {
   void plan();
   // effective_'s torque range: the limits in force less the reserve and the disturbance.
   void narrow_torque_limits();
-  // Step 1 at a state: the estimator's intervals with the torque of the table.
-  BoundsEstimate intervals_at(double u, double du, double ddu);
+  // Step 1 at a state: the estimator's intervals with the torque of the table, for the given
+  // limits (by default effective_).
+  BoundsEstimate intervals_at(double u, double du, double ddu, const JointLimits& limits);
+  BoundsEstimate intervals_at(double u, double du, double ddu) { return intervals_at(u, du, ddu, effective_); }
   // Step 1 at the filter's current state (and the target speed there).
   filter::Bounds bounds_now(const filter::State& now);
   // The largest speed from which a jerk-limited brake with `share` of the given S-, U- stays
   // under the profile.
   double profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds, double share) const;
-  // target_x_ and target_ddu_ interpolated at u: (speed, acceleration).
-  std::pair<double, double> target_at(double u) const;
+  // The target of the speed reference on node i, made on first use for planned_: u'^2 [u^2/s^2],
+  // and u'' along it [u/s^2].
+  double target_x_at(std::size_t i);
+  double target_ddu_at(std::size_t i);
+  // The target interpolated at u: (speed, acceleration).
+  std::pair<double, double> target_at(double u);
   // The reference that makes the filter change its speed to target_speed_.
   filter::Reference speed_reference(const filter::State& now, const filter::Bounds& bounds);
 
@@ -97,6 +104,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   BoundsEstimator estimator_;
   const JointLimits* limits_in_force_ = nullptr;
   JointLimits effective_;  // limits in force less the reserve
+  JointLimits planned_;    // effective_ when the profile was made
   path::PathPoint point_;
   PathTorque path_torque_;
   TorqueAlongPath torque_;
@@ -104,8 +112,10 @@ class ProfileScalingSystem final : public path::ParameterSource {
   bool recovering_ = false;
   double target_speed_ = 0;    // of the speed reference [u/s]
   double target_ddu_now_ = 0;  // its acceleration along the path at the current u [u/s^2]
-  // The speed reference's target on the nodes: u'^2 [u^2/s^2] and u'' along it [u/s^2].
-  std::vector<double> target_x_, target_ddu_;
+  // The speed reference's target on the nodes, u'^2 [u^2/s^2]; kNotMade until made.
+  std::vector<double> target_x_;
+  static constexpr double kNotMade = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> ceiling_;  // the profile's speed ceiling on the nodes [u/s]
   // Share of the current S-, U- that the brake in the target speed assumes.
   static constexpr double kBrakeShare = 0.8;
   // The speed reference's band: this share of the target speed, ten times it of S's half-width.

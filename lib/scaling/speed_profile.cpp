@@ -27,19 +27,21 @@ void narrow(double lo, double hi, double margin, double& out_lo, double& out_hi)
 }  // namespace
 
 void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& table, const JointLimits& limits,
-                           const std::vector<double>& speed_ceiling, const ProfileOptions& options) {
+                           const std::vector<double>& speed_ceiling, const ProfileOptions& options,
+                           int first_node) {
   const Eigen::Index n = table.dof();
   const int last = table.intervals();
   const double h = table.spacing();
   spacing_ = h;
-  xbar_.assign(static_cast<std::size_t>(last) + 1, 0.0);
+  xbar_.resize(static_cast<std::size_t>(last) + 1, 0.0);
+  xbar_.back() = 0;
   infeasible_nodes_ = 0;
   std::vector<JointRow> rows(static_cast<std::size_t>(n));
   path::PathPoint p(n);
   PathTorque t(n);
   const CoulombFriction* friction_model = table.friction();
 
-  for (int i = last - 1; i >= 0; --i) {
+  for (int i = last - 1; i >= first_node; --i) {
     path.evaluate(table.node(i), p);
     table.at_node(i, t);
     const double ceiling = std::min(options.max_speed, speed_ceiling[static_cast<std::size_t>(i)]);
