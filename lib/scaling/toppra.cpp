@@ -1,4 +1,4 @@
-#include "support/toppra.hpp"
+#include "scaling/toppra.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
-namespace tss::test {
+namespace tss::scaling {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -307,4 +307,4 @@ double profile_excess(const path::Path& path, scaling::DynamicsModel& model, con
   return worst;
 }
 
-}  // namespace tss::test
+}  // namespace tss::scaling

@@ -1,5 +1,6 @@
 #pragma once
-// Time-optimal path parameterisation by reachability analysis (tests only): the TOPP-RA idea of
+// Time-optimal path parameterisation by reachability analysis (a reference for
+// the TSS: the test oracle of its motion time and the phase-plane figure): the TOPP-RA idea of
 // H. Pham and Q.-C. Pham, "A New Approach to Time-Optimal Path Parameterization Based on
 // Reachability Analysis", IEEE Transactions on Robotics 34(3), 2018. Own implementation.
 //
@@ -29,7 +30,7 @@
 #include "scaling/dynamics_model.hpp"
 #include "scaling/joint_limits.hpp"
 
-namespace tss::test {
+namespace tss::scaling {
 
 enum class ToppraStatus {
   ok,
@@ -67,4 +68,4 @@ enum class Sampling { grid_points, midpoints };
 double profile_excess(const path::Path& path, scaling::DynamicsModel& model, const scaling::JointLimits& limits,
                       const ToppraResult& result, Sampling where);
 
-}  // namespace tss::test
+}  // namespace tss::scaling

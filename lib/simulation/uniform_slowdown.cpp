@@ -1,4 +1,4 @@
-#include "support/uniform_slowdown.hpp"
+#include "simulation/uniform_slowdown.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "path/scaled_time_law.hpp"
 #include "simulation/manipulator_run.hpp"
 
-namespace tss::test {
+namespace tss::simulation {
 
 namespace {
 
@@ -83,4 +83,4 @@ std::optional<UniformSlowdown> fastest_uniform_slowdown(const scenario::Manipula
   return UniformSlowdown{slow, slow * unscaled.time_law->end_time()};
 }
 
-}  // namespace tss::test
+}  // namespace tss::simulation

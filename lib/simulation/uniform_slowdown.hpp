@@ -1,5 +1,6 @@
 #pragma once
-// The fastest uniform slow-down of a scenario's time law that keeps every limit (tests only): a
+// The fastest uniform slow-down of a scenario's time law that keeps every limit (a
+// reference for the TSS in its tests and the phase-plane figure): a
 // reference for the Trajectory Scaling System, which slows down only where it must. The run is
 // the closed loop without scaling, its time law replaced by path::ScaledTimeLaw(law, k).
 
@@ -8,7 +9,7 @@
 #include "io/trace.hpp"
 #include "scenario/manipulator_scenario.hpp"
 
-namespace tss::test {
+namespace tss::simulation {
 
 // Allowed excess over a limit, as a fraction of the limit's magnitude max(|min|, |max|).
 struct Tolerances {
@@ -35,4 +36,4 @@ double limit_excess(const scenario::ManipulatorScenario& s, const io::Trace& tra
 std::optional<UniformSlowdown> fastest_uniform_slowdown(const scenario::ManipulatorScenario& unscaled,
                                                         Tolerances tolerances = {});
 
-}  // namespace tss::test
+}  // namespace tss::simulation

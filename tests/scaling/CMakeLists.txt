@@ -32,3 +32,17 @@ add_executable(tss_scaling_random_path_tests random_paths_test.cpp)
 target_link_libraries(tss_scaling_random_path_tests PRIVATE tss_simulation GTest::gtest_main)
 target_compile_definitions(tss_scaling_random_path_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tss_scaling_random_path_tests PROPERTIES TIMEOUT 600)
+
+# The TOPP-RA reference (scaling/toppra.hpp) on exact 1-DOF cases, two-link arms and random paths.
+add_executable(tss_scaling_toppra_tests toppra_test.cpp)
+target_link_libraries(tss_scaling_toppra_tests PRIVATE tss_simulation GTest::gtest_main)
+target_include_directories(tss_scaling_toppra_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(tss_scaling_toppra_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tss_scaling_toppra_tests PROPERTIES TIMEOUT 300)
+
+# Both TSS methods against the oracle and the fastest uniform slow-down on every scenario pair:
+# a printed table, sanity assertions only.
+add_executable(tss_time_optimality_tests time_optimality_test.cpp)
+target_link_libraries(tss_time_optimality_tests PRIVATE tss_simulation tss_runner GTest::gtest_main)
+target_compile_definitions(tss_time_optimality_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tss_time_optimality_tests PROPERTIES TIMEOUT 600)

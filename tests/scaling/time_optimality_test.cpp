@@ -1,8 +1,8 @@
 // How close the two TSS methods come to time-optimal, on every scenario pair
 // scenarios/manipulator/<case>-noscale.yaml / <case>-scaled.yaml whose time law ends within the
-// scenario. Two references: the TOPP-RA oracle (support/toppra.hpp; a lower bound, as it ignores
+// scenario. Two references: the TOPP-RA oracle (scaling/toppra.hpp; a lower bound, as it ignores
 // jerk and torque rate) on the controller's model with the limits in force at t = 0, and the
-// fastest uniform slow-down of the time law (support/uniform_slowdown.hpp). Printed per case:
+// fastest uniform slow-down of the time law (simulation/uniform_slowdown.hpp). Printed per case:
 // T*, k and T_u, and per method the motion time T_m, T_m / T*, T_m / T_u and the run's largest
 // excess over each kind of limit; at the end the geometric mean of T_m / T_u per method.
 //
@@ -32,16 +32,20 @@
 #include <gtest/gtest.h>
 
 #include "scaling/joint_limits.hpp"
+#include "scaling/toppra.hpp"
 #include "scenario/manipulator_scenario.hpp"
 #include "scenario/yaml_map.hpp"
 #include "simulation/controller_dynamics.hpp"
 #include "simulation/manipulator_run.hpp"
 #include "simulation/trajectory_scaling.hpp"
-#include "support/toppra.hpp"
-#include "support/uniform_slowdown.hpp"
+#include "simulation/uniform_slowdown.hpp"
 
 namespace tss::test {
 namespace {
+
+using namespace scaling;
+using simulation::fastest_uniform_slowdown;
+using simulation::Tolerances;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kOracleIntervals = 2000;

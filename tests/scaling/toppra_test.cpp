@@ -1,4 +1,4 @@
-// The TOPP-RA oracle (support/toppra.hpp): closed-form times on a line, feasibility and
+// The TOPP-RA oracle (scaling/toppra.hpp): closed-form times on a line, feasibility and
 // optimality checks on the two-link arm, random splines on the arm and on the synthetic model,
 // and the oracle's times on the MuJoCo arms' scenarios.
 
@@ -15,15 +15,17 @@
 #include "path/line_path.hpp"
 #include "path/spline_path.hpp"
 #include "scaling/models.hpp"
+#include "scaling/toppra.hpp"
 #include "scenario/manipulator_scenario.hpp"
 #include "scenario/yaml_map.hpp"
 #include "simulation/controller_dynamics.hpp"
 #include "simulation/manipulator_run.hpp"
 #include "simulation/trajectory_scaling.hpp"
-#include "support/toppra.hpp"
 
 namespace tss::test {
 namespace {
+
+using namespace scaling;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 

@@ -12,21 +12,8 @@ add_executable(tss_test_oracle_tests test_oracle.cpp)
 target_link_libraries(tss_test_oracle_tests PRIVATE tss_test_oracle GTest::gtest_main)
 gtest_discover_tests(tss_test_oracle_tests)
 
-# References for the Trajectory Scaling System: time-optimal path parameterisation (TOPP-RA) and
-# the fastest uniform slow-down of a time law. Include as "support/toppra.hpp" and
-# "support/uniform_slowdown.hpp".
-add_library(tss_test_topp STATIC toppra.cpp uniform_slowdown.cpp)
-target_include_directories(tss_test_topp PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(tss_test_topp PUBLIC tss_simulation tss_scenario tss_path tss_scaling Eigen3::Eigen)
-
-add_executable(tss_test_topp_tests toppra_test.cpp uniform_slowdown_test.cpp)
-target_link_libraries(tss_test_topp_tests PRIVATE tss_test_topp tss_control GTest::gtest_main)
+# The fastest uniform slow-down of a time law (simulation/uniform_slowdown.hpp).
+add_executable(tss_test_topp_tests uniform_slowdown_test.cpp)
+target_link_libraries(tss_test_topp_tests PRIVATE tss_simulation GTest::gtest_main)
 target_compile_definitions(tss_test_topp_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tss_test_topp_tests PROPERTIES TIMEOUT 300)
-
-# Both TSS methods against the oracle and the fastest uniform slow-down on every scenario pair:
-# a printed table, sanity assertions only.
-add_executable(tss_time_optimality_tests time_optimality_test.cpp)
-target_link_libraries(tss_time_optimality_tests PRIVATE tss_test_topp tss_simulation tss_runner GTest::gtest_main)
-target_compile_definitions(tss_time_optimality_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(tss_time_optimality_tests PROPERTIES TIMEOUT 600)

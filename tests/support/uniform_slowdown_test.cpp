@@ -1,4 +1,4 @@
-// The fastest uniform slow-down (support/uniform_slowdown.hpp) on the two-link arm: the torque
+// The fastest uniform slow-down (simulation/uniform_slowdown.hpp) on the two-link arm: the torque
 // case needs k > 1 and holds its limits there but not 1 % faster; a feasible law needs none.
 
 #include <cstdio>
@@ -8,10 +8,12 @@
 
 #include "scenario/yaml_map.hpp"
 #include "simulation/manipulator_run.hpp"
-#include "support/uniform_slowdown.hpp"
+#include "simulation/uniform_slowdown.hpp"
 
 namespace tss::test {
 namespace {
+
+using namespace simulation;
 
 scenario::ManipulatorScenario load(const char* name) {
   const auto file = std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / name;
