@@ -21,6 +21,7 @@
 #include "render/trace_figures.hpp"
 #include "runner/check.hpp"
 #include "runner/filter_run.hpp"
+#include "runner/phase_plane_figure.hpp"
 #include "runner/run.hpp"
 #include "runner/run_figures.hpp"
 #include "scenario/yaml_map.hpp"
@@ -183,6 +184,13 @@ void write_scaling_pair(const ManipulatorFile& unscaled, const ManipulatorFile& 
       render_columns({left->figure, right->figure}, kScalingColumnWidth, kScalingHeight, kScalingStyle), out);
 }
 
+// The phase plane of a scaled scenario: its references and both methods' runs.
+void write_phase_plane(const ManipulatorFile& scaled, const std::string& title, const fs::path& out) {
+  const simulation::PhasePlane plane = simulation::phase_plane(scaled.scenario());
+  render::write_png(render::render_figure(phase_plane_figure(plane, title), 1400, 900, render::FigureStyle{.font_scale = 150}),
+                    out);
+}
+
 void write_scaling_single(const ManipulatorFile& file, const fs::path& out) {
   const auto run = scaling_panels(file, file.scenario().scaling ? "with scaling" : "without scaling");
   render::write_png(render_columns({run->figure}, kScalingColumnWidth, kScalingHeight, kScalingStyle), out);
@@ -225,6 +233,14 @@ std::vector<FigureJob> plan(const fs::path& scenarios_dir) {
       jobs.push_back({name, name + ".png", [unscaled = files[a], scaled = files[b]](const fs::path& out) {
                         write_scaling_pair(unscaled, scaled, out);
                       }});
+      // The phase plane where the limits stay as they start (the oracle and the profile are
+      // made for the limits at t = 0).
+      if (files[b].scenario().limits.size() == 1) {
+        const std::string pair = without_suffix(files[a].scenario().header.name, "-noscale");
+        jobs.push_back({"phase-plane-" + pair, "phase-plane-" + pair + ".png", [scaled = files[b], pair](const fs::path& out) {
+                          write_phase_plane(scaled, pair + ": u' against u", out);
+                        }});
+      }
       break;
     }
   }

@@ -69,6 +69,9 @@ class ProfileScalingSystem final : public path::ParameterSource {
 
   path::SourceOutput next(const path::SourceInput& input) override;
 
+  // The speed profile made last (docs/tss.md#speed-profile).
+  const SpeedProfile& speed_profile() const { return profile_; }
+
  private:
   // The limits less the reserve, and the profile for them.
   void adopt_limits(const JointLimits& limits);

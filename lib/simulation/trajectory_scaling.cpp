@@ -3,30 +3,30 @@
 #include <vector>
 
 #include "io/input_error.hpp"
-#include "scaling/profile_scaling_system.hpp"
 #include "scaling/trajectory_scaling_system.hpp"
 #include "simulation/controller_dynamics.hpp"
 #include "simulation/feedback_share.hpp"
 
 namespace tss::simulation {
 
-std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& s) {
+std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& s) {
+  // The feedback's share at rest, with a fifth more for the longer run (its largest value over
+  // 2000 samples is about 3.5 standard deviations).
+  const FeedbackShare share = measure_feedback_share(s);
+  scaling::FeedbackReserve reserve{1.2 * share.torque, 1.2 * share.torque_rate};
+  simulation::ControllerDynamics dynamics(*s.model, s.controller);
   // The TSS's own copy of the schedule, checked when the scenario was read.
-  scaling::LimitSchedule limits = s.limits;
-  if (s.scaling_settings.method == scaling::ScalingMethod::profile) {
-    // The feedback's share at rest, with a fifth more for the longer run (its largest value over
-    // 2000 samples is about 3.5 standard deviations).
-    const FeedbackShare share = measure_feedback_share(s);
-    scaling::FeedbackReserve reserve{1.2 * share.torque, 1.2 * share.torque_rate};
-    simulation::ControllerDynamics dynamics(*s.model, s.controller);
-    return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, std::move(limits), std::move(reserve),
-                                                           s.header.sample_time, s.scaling_settings);
-  }
+  return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, s.limits, std::move(reserve),
+                                                         s.header.sample_time, s.scaling_settings);
+}
+
+std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& s) {
+  if (s.scaling_settings.method == scaling::ScalingMethod::profile) return make_profile_scaling(s);
   const Eigen::Index n = s.dof();
   return std::make_unique<scaling::TrajectoryScalingSystem>(
       s.path, std::make_unique<simulation::ControllerDynamics>(*s.model, s.controller),
       Eigen::Map<const Eigen::VectorXd>(s.controller.kp.data(), n),
-      Eigen::Map<const Eigen::VectorXd>(s.controller.kd.data(), n), std::move(limits), s.header.sample_time,
+      Eigen::Map<const Eigen::VectorXd>(s.controller.kd.data(), n), s.limits, s.header.sample_time,
       s.scaling_settings);
 }
 
