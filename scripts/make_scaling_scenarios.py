@@ -147,9 +147,11 @@ def cases():
         yield case(arm, f"{arm_name}-limit-change", "the velocity limits drop to a third at 0.9 s, mid-motion",
                    4.0, arm["line"], quintic(2.0 if planar else 3.0), limits_block(L),
                    f"limit_changes:\n  - {{t: 0.9, velocity: {symmetric(scaled(L['velocity'], 1 / 3))}}}\n")
+        # Two cycles of omega 1: u_f = 4 pi; long enough to finish when slowed down 3 times.
+        speed = 4.0 if planar else 6.0
         yield case(arm, f"{arm_name}-cyclic", "a cyclic path at a constant speed too high for it",
-                   5.0, arm["cyclic"],
-                   f"time_law:\n  type: constant_speed\n  speed: {4.0 if planar else 6.0}\n  ramp_time: 0.8",
+                   long_enough(0.0, 0.8 + 4 * math.pi / speed), arm["cyclic"],
+                   f"time_law:\n  type: constant_speed\n  speed: {speed}\n  ramp_time: 0.8",
                    limits_block(L))
         yield case(arm, f"{arm_name}-recovery",
                    "tight velocity limits until 1.2 s, then loose: u falls behind u_d and catches up",

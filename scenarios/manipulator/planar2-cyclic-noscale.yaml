@@ -3,7 +3,7 @@
 kind: manipulator
 name: planar2-cyclic-noscale
 sample_time: 0.001
-duration: 5.0
+duration: 13.3
 model: ../../models/planar2.xml
 physics_substeps: 4
 sensor:

@@ -3,7 +3,7 @@
 kind: manipulator
 name: puma560-cyclic-noscale
 sample_time: 0.001
-duration: 5.0
+duration: 10.2
 model: ../../models/puma560.xml
 physics_substeps: 4
 sensor:
