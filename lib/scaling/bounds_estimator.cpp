@@ -88,8 +88,22 @@ double BoundsEstimator::speed_cap(const PathPoint& p, const TorqueAlongPath& t, 
   return cap;
 }
 
+double BoundsEstimator::velocity_bound(const PathPoint& p, const JointLimits& lim) const {
+  // With u' >= 0 only the side that f'_i's sign points to can bind.
+  double r_max = options_.max_speed;
+  for (Eigen::Index i = 0; i < dof_; ++i) {
+    if (p.df[i] > 0) r_max = std::min(r_max, lim.velocity_max[i] / p.df[i]);
+    if (p.df[i] < 0) r_max = std::min(r_max, lim.velocity_min[i] / p.df[i]);
+  }
+  return r_max;
+}
+
+double BoundsEstimator::speed_cap_at(const PathPoint& p, const TorqueAlongPath& t, const JointLimits& lim) const {
+  return speed_cap(p, t, lim, velocity_bound(p, lim));
+}
+
 BoundsEstimate BoundsEstimator::estimate(const PathPoint& p, double du, double ddu, const TorqueAlongPath& t,
-                                         const JointLimits& lim) const {
+                                         const JointLimits& lim, SpeedCap cap) const {
   const Eigen::Index n = dof_;
   if (p.df.size() != n || p.ddf.size() != n || p.dddf.size() != n || t.a.size() != n || t.b.size() != n ||
       t.b_rate.size() != n || t.b0.size() != n || t.b2.size() != n || t.r0.size() != n || t.r1.size() != n ||
@@ -100,15 +114,9 @@ BoundsEstimate BoundsEstimator::estimate(const PathPoint& p, double du, double d
     throw std::invalid_argument("BoundsEstimator::estimate: a vector does not have dof entries");
   }
   BoundsEstimate out;
-
-  // Velocity: with u' >= 0 only the side that f'_i's sign points to can bind.
-  double r_max = options_.max_speed;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (p.df[i] > 0) r_max = std::min(r_max, lim.velocity_max[i] / p.df[i]);
-    if (p.df[i] < 0) r_max = std::min(r_max, lim.velocity_min[i] / p.df[i]);
-  }
+  const double r_max = velocity_bound(p, lim);
   out.velocity_bound = r_max;
-  out.speed_cap = speed_cap(p, t, lim, r_max);
+  out.speed_cap = cap == SpeedCap::compute ? speed_cap(p, t, lim, r_max) : r_max;
   if (out.speed_cap < r_max) out.status = out.status | BoundsStatus::velocity_capped;
   out.bounds.dx_min = 0;
   out.bounds.dx_max = out.speed_cap;

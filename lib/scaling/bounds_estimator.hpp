@@ -94,14 +94,22 @@ class BoundsEstimator {
   // braking_deceleration <= max_acceleration and jerk_reserve <= max_jerk.
   BoundsEstimator(Eigen::Index dof, const BoundsOptions& options);
 
+  // Whether estimate() computes the high-speed cap (a); skipped, speed_cap = velocity_bound and
+  // R+ is the velocity bound (for callers that read only S and U).
+  enum class SpeedCap { compute, skip };
+
   // path at the current u; du >= 0 and ddu the current u', u''. limits must be valid
   // (validate()); it is not re-checked here. Throws std::invalid_argument on a size mismatch.
   BoundsEstimate estimate(const PathPoint& path, double du, double ddu, const TorqueAlongPath& torque,
-                          const JointLimits& limits) const;
+                          const JointLimits& limits, SpeedCap cap = SpeedCap::compute) const;
+  // The high-speed cap (a) alone, as estimate() gives it in speed_cap; sizes are not checked.
+  double speed_cap_at(const PathPoint& path, const TorqueAlongPath& torque, const JointLimits& limits) const;
 
   const BoundsOptions& options() const { return options_; }
 
  private:
+  // R+ from the velocity limits and max_speed alone.
+  double velocity_bound(const PathPoint& path, const JointLimits& limits) const;
   double speed_cap(const PathPoint& path, const TorqueAlongPath& torque, const JointLimits& limits,
                    double ceiling) const;
 

@@ -73,7 +73,7 @@ void ProfileScalingSystem::plan() {
   // jerk and torque-rate limits leave no room at speed, the profile stays below it.
   ceiling_.resize(static_cast<std::size_t>(table_.intervals()) + 1);
   for (int i = first; i <= table_.intervals(); ++i) {
-    ceiling_[static_cast<std::size_t>(i)] = intervals_at(table_.node(i), 0.0, 0.0, planned_).speed_cap;
+    ceiling_[static_cast<std::size_t>(i)] = speed_cap_at(table_.node(i), 0.0, planned_);
   }
   const BoundsOptions& b = settings_.bounds;
   profile_.compute(*path_, table_, planned_, ceiling_, {settings_.profile_margin, b.max_speed, b.max_acceleration},
@@ -93,9 +93,9 @@ double ProfileScalingSystem::target_x_at(std::size_t i) {
   const double u = table_.node(static_cast<int>(i)), v = profile_.max_speed(u);
   // S- at that speed and rest in u''; U- the narrowest of rest, braking and accelerating (the
   // jerk and torque-rate terms 3 f'' u' u'' and (a' + 2 b) u' u'' move it with u'').
-  filter::Bounds there = intervals_at(u, v, 0.0, planned_).bounds;
+  filter::Bounds there = intervals_at(u, v, 0.0, planned_, kBoundsOnly).bounds;
   for (const double ddu : {kBrakeShare * there.ddx_min, kBrakeShare * there.ddx_max}) {
-    there.dddx_min = std::max(there.dddx_min, intervals_at(u, v, ddu, planned_).bounds.dddx_min);
+    there.dddx_min = std::max(there.dddx_min, intervals_at(u, v, ddu, planned_, kBoundsOnly).bounds.dddx_min);
   }
   // The brake from a speed s covers about s tau by time tau, so the largest s that it keeps under
   // the profile is a fixed point: bisection on s in [0, v] (feasible speeds form an interval),
@@ -127,7 +127,7 @@ std::pair<double, double> ProfileScalingSystem::target_at(double u) {
   return {std::sqrt(std::max(0.0, x)), (1 - w) * target_ddu_at(i) + w * target_ddu_at(i + 1)};
 }
 
-BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double ddu, const JointLimits& limits) {
+void ProfileScalingSystem::torque_at(double u, double du, double ddu) {
   path_->evaluate(u, point_);
   table_.evaluate(u, path_torque_);
   // The table's torque in the estimator's form (torque_model.hpp): tau = a u'' + b,
@@ -145,7 +145,17 @@ BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double dd
   t.r1 = p.dc;
   t.r1_ddu = p.da + 2 * p.b;
   t.r0 = t.b_rate - t.r3 * (du * du * du) - (t.r1 + t.r1_ddu * ddu) * du;
-  return estimator_.estimate(point_, du, ddu, torque_, limits);
+}
+
+BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double ddu, const JointLimits& limits,
+                                                  BoundsEstimator::SpeedCap cap) {
+  torque_at(u, du, ddu);
+  return estimator_.estimate(point_, du, ddu, torque_, limits, cap);
+}
+
+double ProfileScalingSystem::speed_cap_at(double u, double du, const JointLimits& limits) {
+  torque_at(u, du, 0.0);
+  return estimator_.speed_cap_at(point_, torque_, limits);
 }
 
 double ProfileScalingSystem::profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds,
@@ -208,7 +218,7 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
 
 filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   const double u = std::clamp(now.x, 0.0, path_->length()), du = std::max(now.dx, 0.0), ddu = now.ddx;
-  const BoundsEstimate estimate = intervals_at(u, du, ddu);
+  const BoundsEstimate estimate = intervals_at(u, du, ddu, effective_, BoundsEstimator::SpeedCap::compute);
   status_ = estimate.status;
   filter::Bounds bounds = estimate.bounds;
   bounds.dx_max = estimate.velocity_bound;  // the high-speed cap is in the profile
@@ -218,7 +228,7 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
     const double release = ddu / -bounds.dddx_min;
     const double du_later = du + ddu * release / 2;
     const double u_later = std::min(path_->length(), u + (du + du_later) / 2 * release);
-    const BoundsEstimate later = intervals_at(u_later, du_later, 0.0);
+    const BoundsEstimate later = intervals_at(u_later, du_later, 0.0, effective_, kBoundsOnly);
     bounds.ddx_max = std::max(0.0, std::min(bounds.ddx_max, later.bounds.ddx_max));
   }
   // The target of the speed reference (next()): the speed the path allows from here. The node
@@ -239,7 +249,7 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   for (int k = 1; k <= kAheadPoints; ++k) {
     const double d = reach * k / kAheadPoints;
     // Anchored at the current speed: the speed model holds the damping's share there.
-    const double cap = intervals_at(std::min(path_->length(), u + d), du, 0.0).speed_cap;
+    const double cap = speed_cap_at(std::min(path_->length(), u + d), du, effective_);
     target_speed_ = std::min(target_speed_, std::sqrt(cap * cap + 2 * a * d));
   }
   return bounds;
@@ -291,8 +301,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     filter::JerkFilter trial = filter_;
     trial.step(desired, bounds);
     const filter::State& then = trial.state();
-    const BoundsEstimate next_estimate =
-        intervals_at(std::clamp(then.x, 0.0, path_->length()), std::max(then.dx, 0.0), then.ddx);
+    const BoundsEstimate next_estimate = intervals_at(std::clamp(then.x, 0.0, path_->length()),
+                                                      std::max(then.dx, 0.0), then.ddx, effective_, kBoundsOnly);
     filter::Bounds there = next_estimate.bounds;
     there.dx_max = next_estimate.velocity_bound;  // as in bounds_now: the cap is in the profile
     if (inside(then, there)) break;
@@ -312,8 +322,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   if (brake_time > 0) {
     const double end_speed = std::clamp(input.desired.du + input.desired.ddu * brake_time, 0.0, du);
     const double distance = (du * du - end_speed * end_speed) / (-2 * bounds.ddx_min);
-    const BoundsEstimate end =
-        intervals_at(std::clamp(now.x + distance, 0.0, path_->length()), end_speed, 0.0);
+    const BoundsEstimate end = intervals_at(std::clamp(now.x + distance, 0.0, path_->length()), end_speed, 0.0,
+                                            effective_, kBoundsOnly);
     toward_desired.ddx_min = std::max(bounds.ddx_min, std::min(now.ddx, end.bounds.ddx_min));
   }
   const filter::Bounds* candidate_bounds[] = {&toward_desired, &bounds, &bounds};

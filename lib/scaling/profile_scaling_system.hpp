@@ -79,10 +79,15 @@ class ProfileScalingSystem final : public path::ParameterSource {
   void plan();
   // effective_'s torque range: the limits in force less the reserve and the disturbance.
   void narrow_torque_limits();
+  // The table's torque at a state in the estimator's form, into point_ and torque_.
+  void torque_at(double u, double du, double ddu);
   // Step 1 at a state: the estimator's intervals with the torque of the table, for the given
-  // limits (by default effective_).
-  BoundsEstimate intervals_at(double u, double du, double ddu, const JointLimits& limits);
-  BoundsEstimate intervals_at(double u, double du, double ddu) { return intervals_at(u, du, ddu, effective_); }
+  // limits; with kBoundsOnly, R+ is the velocity bound (the high-speed cap is not computed).
+  BoundsEstimate intervals_at(double u, double du, double ddu, const JointLimits& limits,
+                              BoundsEstimator::SpeedCap cap);
+  static constexpr BoundsEstimator::SpeedCap kBoundsOnly = BoundsEstimator::SpeedCap::skip;
+  // The estimator's high-speed cap alone at (u, u') [u/s].
+  double speed_cap_at(double u, double du, const JointLimits& limits);
   // Step 1 at the filter's current state (and the target speed there).
   filter::Bounds bounds_now(const filter::State& now);
   // The largest speed from which a jerk-limited brake with `share` of the given S-, U- stays

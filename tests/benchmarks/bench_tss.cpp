@@ -1,8 +1,10 @@
 // Cost of the Trajectory Scaling System per control period (docs/manipulator.md#trajectory-scaling-reactive-method): bounds estimator,
 // torque along the path through the controller's MuJoCo model, look-ahead, and the ch.1 filter,
-// for the 2-joint planar arm and the 6-joint PUMA 560, on their cyclic scenarios. The estimated
-// state handed in each period is the desired motion at u_d.
+// for the 2-joint planar arm, the 6-joint PUMA 560 and the 7-joint iiwa 7, on their cyclic
+// scenarios, over the periods until u_d ends. The estimated state handed in each period is the
+// desired motion at u_d.
 
+#include <algorithm>
 #include <memory>
 
 #include <benchmark/benchmark.h>
@@ -21,8 +23,9 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
   auto s = tss::scenario::read_manipulator_scenario(tss::scenario::load_yaml_file(file), file);
   s.scaling_settings.method = method;
   const double T = s.header.sample_time;
-  const long samples = s.header.sample_count();
-  // Inputs precomputed for the whole run, so the loop times the TSS alone.
+  // The periods until u_d ends (the scenario's run goes on at rest, where the TSS is cheap).
+  const long samples = std::min(s.header.sample_count(), static_cast<long>(s.time_law->end_time() / T) + 1);
+  // Inputs precomputed for the whole motion, so the loop times the TSS alone.
   std::vector<tss::path::ParameterState> desired(static_cast<std::size_t>(samples));
   std::vector<tss::path::JointReference> motion(static_cast<std::size_t>(samples), tss::path::JointReference(s.dof()));
   tss::path::PathPoint point(s.dof());
