@@ -66,6 +66,15 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
   state.SetLabel(std::to_string(s.dof()) + " joints");
 }
 
+// What tss_period's pause and resume of the timer cost on their own, measured in the same run:
+// the TSS's cost per period is tss_period's time less this.
+void timer_pause_resume(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    state.ResumeTiming();
+  }
+}
+
 // Start-up work of a TSS (for the profile method: the feedback share measured over 2000
 // periods, the model tabulated along the path, the speed profile and the target speeds).
 void tss_start(benchmark::State& state, const char* scenario_name, tss::scaling::ScalingMethod method) {
@@ -83,6 +92,7 @@ BENCHMARK_CAPTURE(tss_start, puma560_profile, "puma560-cyclic-scaled", ScalingMe
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(tss_start, iiwa7_profile, "iiwa7-cyclic-scaled", ScalingMethod::profile)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(timer_pause_resume)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(tss_period, planar2, "planar2-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(tss_period, puma560, "puma560-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(tss_period, iiwa7, "iiwa7-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
