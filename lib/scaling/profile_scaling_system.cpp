@@ -37,6 +37,7 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   if (settings.look_ahead_points < 1) throw std::invalid_argument("ProfileScalingSystem: look_ahead_points < 1");
   torque_.resize(n);
   disturbance_.setZero(n);
+  held_disturbance_.setZero(n);
   adopt_limits(limits_.at(0.0));
 }
 
@@ -44,9 +45,9 @@ void ProfileScalingSystem::narrow_torque_limits() {
   // The reserve and the measured disturbance narrow the torque range, never past its middle.
   const JointLimits& limits = *limits_in_force_;
   for (Eigen::Index i = 0; i < limits.torque_min.size(); ++i) {
-    const double mid = 0.5 * (limits.torque_min[i] + limits.torque_max[i]) - disturbance_[i];
-    effective_.torque_min[i] = std::min(mid, limits.torque_min[i] + reserve_.torque[i] - disturbance_[i]);
-    effective_.torque_max[i] = std::max(mid, limits.torque_max[i] - reserve_.torque[i] - disturbance_[i]);
+    const double mid = 0.5 * (limits.torque_min[i] + limits.torque_max[i]) - held_disturbance_[i];
+    effective_.torque_min[i] = std::min(mid, limits.torque_min[i] + reserve_.torque[i] - held_disturbance_[i]);
+    effective_.torque_max[i] = std::max(mid, limits.torque_max[i] - reserve_.torque[i] - held_disturbance_[i]);
   }
 }
 
@@ -64,7 +65,7 @@ void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
 }
 
 void ProfileScalingSystem::plan() {
-  planned_disturbance_ = disturbance_;
+  planned_disturbance_ = held_disturbance_;
   planned_ = effective_;
   // u never goes back, so the nodes behind the current one are not read again: the pass stops
   // there (a re-made profile costs the rest of the path, not all of it).
@@ -273,6 +274,10 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
       double model = path_torque_.torque(i, last_du, last_state_.ddx);
       if (friction != nullptr) model += friction->at(i, point_.df[i] * last_du);
       disturbance_[i] += alpha * (input.previous_torque[i] - model - disturbance_[i]);
+      // The limits move with it only where it leaves the play of +- the reserve: the noise's
+      // feedback, which the reserve covers, then does not move the bounds the filter rides.
+      held_disturbance_[i] = std::clamp(held_disturbance_[i], disturbance_[i] - reserve_.torque[i],
+                                        disturbance_[i] + reserve_.torque[i]);
     }
     narrow_torque_limits();
     // The profile assumed the disturbance of when it was made, for the rest of the path: made
@@ -282,7 +287,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     for (Eigen::Index i = 0; i < disturbance_.size() && input.t >= last_plan_time_ + kReplanInterval; ++i) {
       // (And by more than the feedback reserve: the low-passed noise alone does not re-make it.)
       const double scale = std::max(std::abs(in_force.torque_min[i]), std::abs(in_force.torque_max[i]));
-      if (std::abs(disturbance_[i] - planned_disturbance_[i]) > std::max(kReplanShare * scale, reserve_.torque[i])) {
+      if (std::abs(held_disturbance_[i] - planned_disturbance_[i]) > std::max(kReplanShare * scale, reserve_.torque[i])) {
         plan();
         last_plan_time_ = input.t;
         break;

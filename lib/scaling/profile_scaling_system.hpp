@@ -11,7 +11,8 @@
 // largest speed from which a jerk-limited brake stays under the profile.
 // Every control period, at the filter's current (u, u', u''):
 //   1. the joint limits in force, less the feedback reserve and the measured disturbance on the
-//      torque (the IDC's feedback is not modelled: it takes its share of the limit), become the
+//      torque (the IDC's feedback is not modelled: it takes its share of the limit; the
+//      disturbance moves them only beyond a play of +- the reserve, so the noise does not), become the
 //      intervals R, S, U of u', u'', u''' at that state (bounds_estimator.hpp, torque from the
 //      table); R+ is the joint velocity limit, S+ is also taken where a positive u'' would be back
 //      at zero (the speed still rises meanwhile);
@@ -133,7 +134,10 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // The torque the loop commanded beyond the model of the commanded motion (friction, model
   // error, the slow part of the feedback), low-passed so that the noise is not followed [N m].
   Eigen::VectorXd disturbance_;
-  Eigen::VectorXd planned_disturbance_;  // disturbance_ when the profile was made
+  // What narrows the torque limits: disturbance_ seen through a play of +- the feedback reserve
+  // (moved only by what the reserve does not cover) [N m].
+  Eigen::VectorXd held_disturbance_;
+  Eigen::VectorXd planned_disturbance_;  // held_disturbance_ when the profile was made
   static constexpr double kReplanShare = 0.02;
   static constexpr double kReplanInterval = 0.05;  // [s]
   double last_plan_time_ = 0;  // [s]
