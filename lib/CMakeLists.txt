@@ -1,7 +1,7 @@
 # One folder per module of the stack, lowest first (the layer order of
 # docs/architecture.md#layer-order; tests/architecture/check_layers.sh holds the two to the same
 # order). Headers are included as "module/header.hpp".
-set(TSS_BLOCKS io schedule filter path scaling estimation sensor mujoco_model control scenario simulation render runner sweep)
+set(TSS_BLOCKS io schedule filter path scaling estimation sensor mujoco_model control scenario simulation render plots runner sweep)
 
 # tss_target_headers(TARGET [HEADER...]): the headers TARGET exports, by default every .hpp of
 # the folder that no earlier call in the folder claimed. They are linked into an include folder

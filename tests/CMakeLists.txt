@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Each area of tests has its own folder; benchmarks live in tests/benchmarks.
-set(TSS_TEST_AREAS support schedule path filter io scenario manipulator scaling render app sweep docs architecture install)
+set(TSS_TEST_AREAS support schedule path filter io scenario manipulator scaling render plots app sweep docs architecture install)
 foreach(area IN LISTS TSS_TEST_AREAS)
   if(TSS_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

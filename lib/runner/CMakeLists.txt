@@ -1,3 +1,3 @@
-add_library(tss_runner filter_run.cpp run.cpp check.cpp run_figures.cpp figures.cpp output_folder.cpp)
+add_library(tss_runner filter_run.cpp run.cpp check.cpp figures.cpp output_folder.cpp)
 tss_target_headers(tss_runner)
-target_link_libraries(tss_runner PUBLIC tss_filter tss_scenario tss_io tss_simulation tss_render PRIVATE tss_mujoco_model)
+target_link_libraries(tss_runner PUBLIC tss_filter tss_scenario tss_io tss_simulation PRIVATE tss_plots tss_render)

@@ -16,13 +16,11 @@
 #include "io/atomic_file.hpp"
 #include "io/input_error.hpp"
 #include "io/output_error.hpp"
-#include "render/png.hpp"
+#include "plots/thesis_figures.hpp"
 #include "render/progress_bar.hpp"
-#include "render/trace_figures.hpp"
 #include "runner/check.hpp"
 #include "runner/filter_run.hpp"
 #include "runner/run.hpp"
-#include "runner/run_figures.hpp"
 #include "scenario/yaml_map.hpp"
 
 namespace tss::runner {
@@ -43,14 +41,10 @@ std::shared_ptr<const scenario::FilterScenario> read_filter(const fs::path& file
       scenario::read_filter_scenario(scenario::load_yaml_file(file), file));
 }
 
-// A filter scenario's figure: its four panels for the given filters, at a page figure's size.
+// A filter scenario's figure: its four panels for the given filters.
 void write_filter_figure(const scenario::FilterScenario& s, const std::vector<std::string>& filters,
                          const std::string& jerk_title, const fs::path& out) {
-  const FilterRun run = run_filter_scenario(s);
-  render::TraceColumns columns(run.trace);
-  render::Figure figure = render::filter_run_figure(columns, filters);
-  figure.panels.back().title = jerk_title;
-  render::write_png(render::render_figure(figure, 1200, 900, render::FigureStyle{.font_scale = 150}), out);
+  plots::write_filter_figure(run_filter_scenario(s).trace, filters, jerk_title, out);
 }
 
 // Two YAML documents equal except for the keys `name` and `scaling` of the root mapping.
@@ -107,85 +101,16 @@ std::vector<ManipulatorFile> manipulator_files(const fs::path& dir) {
   return files;
 }
 
-// What a ch.2 figure shows of one run, kept alive with the figure that points into it.
-struct ScalingPanels {
-  ScenarioRun run;
-  scenario::ManipulatorScenario scenario;
-  std::unique_ptr<ManipulatorColumns> columns;
-  std::vector<double> plus_one, minus_one;
-  render::Figure figure;
-};
-
-std::unique_ptr<ScalingPanels> scaling_panels(const ManipulatorFile& file, const std::string& label) {
-  auto out = std::make_unique<ScalingPanels>();
-  out->run = run_scenario(*file.loaded);
-  out->scenario = file.scenario();
-  out->columns = std::make_unique<ManipulatorColumns>(out->run.trace, out->scenario);
-  ManipulatorColumns& c = *out->columns;
-  const std::span<const double> t = c.t();
-  out->plus_one.assign(t.size(), 1.0);
-  out->minus_one.assign(t.size(), -1.0);
-
-  render::Figure& figure = out->figure;
-  figure.x_label = "t [s]";
-  const render::Figure parameter = parameter_figure(c.trace());
-  render::Panel u = parameter.panels[0];
-  u.title = label + ": u_d and u";
-  figure.panels.push_back(std::move(u));
-  figure.panels.push_back(parameter.panels[1]);
-  const std::pair<JointQuantity, const char*> quantities[] = {
-      {JointQuantity::velocity, "joint velocities in their limits"},
-      {JointQuantity::acceleration, "joint accelerations in their limits"},
-      {JointQuantity::jerk, "joint jerks in their limits"},
-      {JointQuantity::torque, "joint torques in their limits"}};
-  for (const auto& [q, title] : quantities) {
-    render::Panel panel;
-    // Short legend names, so that six joints fit in the title row beside the title.
-    panel.title = title;
-    panel.y_label = "[-1, +1: limits]";
-    for (long j = 0; j < c.joints(); ++j) {
-      panel.series.push_back({short_joint_name(j), t, c.in_limits(q, j),
-                              render::palette(static_cast<std::size_t>(j))});
-    }
-    const render::Colour limit = render::lighten(render::palette(3), 0.3f);
-    panel.series.push_back({"", t, out->plus_one, limit, render::LineStyle::bound});
-    panel.series.push_back({"", t, out->minus_one, limit, render::LineStyle::bound});
-    figure.panels.push_back(std::move(panel));
+// A ch.2 figure of the runs of files, labelled by whether they scale.
+void write_scaling_figure(const std::vector<ManipulatorFile>& files, const fs::path& out) {
+  std::vector<ScenarioRun> runs;
+  for (const ManipulatorFile& file : files) runs.push_back(run_scenario(*file.loaded));
+  std::vector<plots::ScalingColumn> columns;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const scenario::ManipulatorScenario& s = files[i].scenario();
+    columns.push_back({runs[i].trace, s, s.scaling ? "with scaling" : "without scaling"});
   }
-  return out;
-}
-
-// Gives both figures the union of their axis ranges, so that they compare at a glance.
-void share_axes(render::Figure& a, render::Figure& b) {
-  auto merge = [](std::optional<render::AxisRange> x, std::optional<render::AxisRange> y) {
-    if (!x) return y;
-    if (!y) return x;
-    return std::optional<render::AxisRange>({std::min(x->min, y->min), std::max(x->max, y->max)});
-  };
-  a.x_range = b.x_range = merge(render::x_extent(a), render::x_extent(b));
-  auto y_range = [](const render::Panel& panel) {
-    return panel.y_range ? panel.y_range : render::y_extent(panel);
-  };
-  for (std::size_t p = 0; p < a.panels.size() && p < b.panels.size(); ++p) {
-    a.panels[p].y_range = b.panels[p].y_range = merge(y_range(a.panels[p]), y_range(b.panels[p]));
-  }
-}
-
-constexpr int kScalingColumnWidth = 950;
-constexpr int kScalingHeight = 1200;
-constexpr render::FigureStyle kScalingStyle{.font_scale = 100};
-
-void write_scaling_pair(const ManipulatorFile& unscaled, const ManipulatorFile& scaled, const fs::path& out) {
-  const auto left = scaling_panels(unscaled, "without scaling");
-  const auto right = scaling_panels(scaled, "with scaling");
-  share_axes(left->figure, right->figure);
-  render::write_png(
-      render_columns({left->figure, right->figure}, kScalingColumnWidth, kScalingHeight, kScalingStyle), out);
-}
-
-void write_scaling_single(const ManipulatorFile& file, const fs::path& out) {
-  const auto run = scaling_panels(file, file.scenario().scaling ? "with scaling" : "without scaling");
-  render::write_png(render_columns({run->figure}, kScalingColumnWidth, kScalingHeight, kScalingStyle), out);
+  plots::write_scaling_figure(columns, out);
 }
 
 std::string without_suffix(const std::string& name, const std::string& suffix) {
@@ -223,7 +148,7 @@ std::vector<FigureJob> plan(const fs::path& scenarios_dir) {
       paired[a] = paired[b] = true;
       const std::string name = "fig-2-" + without_suffix(files[a].scenario().header.name, "-noscale");
       jobs.push_back({name, name + ".png", [unscaled = files[a], scaled = files[b]](const fs::path& out) {
-                        write_scaling_pair(unscaled, scaled, out);
+                        write_scaling_figure({unscaled, scaled}, out);
                       }});
       break;
     }
@@ -232,7 +157,7 @@ std::vector<FigureJob> plan(const fs::path& scenarios_dir) {
   const bool any_pair = std::find(paired.begin(), paired.end(), true) != paired.end();
   for (std::size_t i = 0; i < files.size() && !any_pair; ++i) {
     const std::string name = "fig-2-" + files[i].scenario().header.name;
-    jobs.push_back({name, name + ".png", [file = files[i]](const fs::path& out) { write_scaling_single(file, out); }});
+    jobs.push_back({name, name + ".png", [file = files[i]](const fs::path& out) { write_scaling_figure({file}, out); }});
   }
 
   if (test_case_scenario) {

@@ -13,9 +13,9 @@
 #include "io/interrupt.hpp"
 #include "io/output_error.hpp"
 #include "io/trace_sink.hpp"
+#include "plots/run_plots.hpp"
 #include "runner/filter_run.hpp"
 #include "runner/output_folder.hpp"
-#include "runner/run_figures.hpp"
 #include "scenario/filter_scenario.hpp"
 #include "scenario/manipulator_scenario.hpp"
 #include "scenario/yaml_map.hpp"
@@ -78,7 +78,8 @@ class DiscardingSink : public io::TraceSink {
 
 // Runs it, the rows going to sink; ScenarioRun::trace is left empty.
 ScenarioRun run_loaded(const LoadedScenario& loaded, io::TraceSink& sink) {
-  ScenarioRun out{loaded.header().name, {}, {}};
+  ScenarioRun out;
+  out.name = loaded.header().name;
   out.samples = loaded.samples;
   out.summary_json = std::visit(
       scenario::Overloaded{
@@ -169,11 +170,11 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
   io::write_file_atomically(staging / "summary.json", run.summary_json);
   report.files.push_back(dir / "summary.json");
   if (options.plots) {
-    for (const auto& path : write_run_plots(run, loaded.scenario, staging)) report.files.push_back(dir / path.filename());
+    for (const auto& path : plots::write_run_plots({run.trace, run.decimated}, loaded.scenario, staging)) report.files.push_back(dir / path.filename());
   }
   if (options.video) {
     io::throw_if_interrupted();
-    report.files.push_back(dir / write_run_video(run, loaded.scenario, staging).filename());
+    report.files.push_back(dir / plots::write_run_video({run.trace, run.decimated}, loaded.scenario, staging).filename());
   }
   io::throw_if_interrupted();
   folder.commit();

@@ -9,17 +9,6 @@ target_compile_definitions(tss_cli_tests PRIVATE TSS_BINARY="$<TARGET_FILE:tss>"
 add_dependencies(tss_cli_tests tss)
 gtest_discover_tests(tss_cli_tests)
 
-find_package(ZLIB REQUIRED)
-add_executable(tss_run_figures_tests test_run_figures.cpp)
-target_link_libraries(tss_run_figures_tests PRIVATE tss_runner ZLIB::ZLIB GTest::gtest_main)
-target_include_directories(tss_run_figures_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(tss_run_figures_tests PRIVATE TSS_BINARY="$<TARGET_FILE:tss>"
-  TSS_MODELS_DIR="${PROJECT_SOURCE_DIR}/models" TSS_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-add_dependencies(tss_run_figures_tests tss)
-# tss renders with OSMesa, whose few never-freed allocations LeakSanitizer would report.
-gtest_discover_tests(tss_run_figures_tests PROPERTIES ENVIRONMENT
-  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")
-
 # Hostile inputs, each through the real binary under `timeout` (tests/app/hostile_input_test.cpp).
 add_executable(tss_hostile_input_tests hostile_input_test.cpp)
 target_link_libraries(tss_hostile_input_tests PRIVATE tss_io GTest::gtest_main)

@@ -1,4 +1,4 @@
-#include "render/trace_figures.hpp"
+#include "plots/filter_figures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "render/figure_renderer.hpp"
 
-namespace tss::render {
+namespace tss::plots {
 namespace {
 
 // A filter-scenario trace (docs/contracts.md#filter-trace-columns) with two filters and a bound change.
@@ -39,22 +39,22 @@ TEST(TraceFigures, FindsTheFiltersInColumnOrder) {
 TEST(TraceFigures, FilterRunFigureHasTheFourQuantitiesWithBounds) {
   const io::Trace trace = filter_trace();
   TraceColumns columns(trace);
-  const Figure figure = filter_run_figure(columns);
+  const render::Figure figure = filter_run_figure(columns);
   ASSERT_EQ(figure.panels.size(), 4u);
   // reference + 2 filters (+ 2 bounds below the position panel)
   EXPECT_EQ(figure.panels[0].series.size(), 3u);
   EXPECT_EQ(figure.panels[1].series.size(), 5u);
   EXPECT_EQ(figure.panels[2].series.size(), 5u);
   EXPECT_EQ(figure.panels[3].series.size(), 4u);  // no reference jerk
-  const Series& upper = figure.panels[1].series[3];
-  EXPECT_EQ(upper.style, LineStyle::bound);
+  const render::Series& upper = figure.panels[1].series[3];
+  EXPECT_EQ(upper.style, render::LineStyle::bound);
   ASSERT_EQ(upper.y.size(), trace.row_count());
   EXPECT_DOUBLE_EQ(upper.y.front(), 0.65);
   EXPECT_DOUBLE_EQ(upper.y.back(), 0.56);
   EXPECT_EQ(figure.panels[3].series[0].name, "proposed");
   EXPECT_DOUBLE_EQ(figure.panels[3].series[1].y[0], -0.9);  // baseline.dddx at t = 0
 
-  const Image image = render_figure(figure, 900, 800, FigureStyle{.font_scale = 100});
+  const render::Image image = render::render_figure(figure, 900, 800, render::FigureStyle{.font_scale = 100});
   EXPECT_EQ(image.width(), 900);
 }
 
@@ -71,4 +71,4 @@ TEST(TraceFigures, MissingColumnsAreNamed) {
 }
 
 }  // namespace
-}  // namespace tss::render
+}  // namespace tss::plots

@@ -21,9 +21,9 @@
 
 #include <gtest/gtest.h>
 
+#include "plots/manipulator_figures.hpp"
 #include "runner/run.hpp"
 #include "support/shell.hpp"
-#include "runner/run_figures.hpp"
 #include "scenario/yaml_map.hpp"
 
 namespace {
@@ -194,8 +194,8 @@ tss::io::Trace parameter_trace() {
 
 TEST(ParameterFigure, LeavesOutUnboundedBoundsAndKeepsFarBoundsFromFlatteningTheData) {
   const tss::io::Trace trace = parameter_trace();
-  tss::render::TraceColumns columns(trace);
-  const tss::render::Figure figure = tss::runner::parameter_figure(columns);
+  tss::plots::TraceColumns columns(trace);
+  const tss::render::Figure figure = tss::plots::parameter_figure(columns);
   ASSERT_EQ(figure.panels.size(), 4u);
   const tss::render::Panel& du = figure.panels[1];
   ASSERT_EQ(du.series.size(), 3u);  // du, R+, R-
@@ -242,8 +242,8 @@ TEST_F(RunFiguresTest, JointColumnsHoldTheBackwardDifferenceJerkAndTheLimitsInFo
   const tss::runner::LoadedScenario loaded = tss::runner::load_scenario(file);
   const tss::runner::ScenarioRun run = tss::runner::run_scenario(loaded);
   const auto& scenario = std::get<tss::scenario::ManipulatorScenario>(loaded.scenario);
-  tss::runner::ManipulatorColumns columns(run.trace, scenario);
-  using tss::runner::JointQuantity;
+  tss::plots::ManipulatorColumns columns(run.trace, scenario);
+  using tss::plots::JointQuantity;
   const auto t = columns.t();
   const auto ddq = run.trace.column(run.trace.column_index("ddq_des.1"));
   const auto jerk = columns.value(JointQuantity::jerk, 0);

@@ -1,20 +1,11 @@
-#include "render/trace_figures.hpp"
-
-#include <stdexcept>
+#include "plots/filter_figures.hpp"
 
 #include "io/trace_columns.hpp"
+#include "plots/style.hpp"
 
-namespace tss::render {
+namespace tss::plots {
 
 namespace col = io::trace_columns;
-
-std::span<const double> TraceColumns::operator[](const std::string& name) {
-  auto found = cache_.find(name);
-  if (found == cache_.end()) {
-    found = cache_.emplace(name, trace_.column(trace_.column_index(name))).first;
-  }
-  return found->second;
-}
 
 std::vector<std::string> trace_filters(const io::Trace& trace) {
   std::vector<std::string> filters;
@@ -33,12 +24,10 @@ std::vector<std::string> trace_filters(const io::Trace& trace) {
   return filters;
 }
 
-Figure filter_run_figure(TraceColumns& columns, std::vector<std::string> filters) {
+render::Figure filter_run_figure(TraceColumns& columns, std::vector<std::string> filters) {
   if (filters.empty()) filters = trace_filters(columns.trace());
   const std::span<const double> t = columns[col::t];
-  const Colour reference = palette(7);
-  const Colour upper = lighten(palette(3), 0.3f);
-  const Colour lower = lighten(palette(4), 0.3f);
+  const render::Colour reference = render::palette(7);
 
   struct Quantity {
     const char* title;
@@ -54,25 +43,26 @@ Figure filter_run_figure(TraceColumns& columns, std::vector<std::string> filters
       {"jerk d3x/dt3", "[m/s^3]", nullptr, col::dddx, true},
   };
 
-  Figure figure;
+  render::Figure figure;
   figure.x_label = "t [s]";
   for (const Quantity& q : quantities) {
-    Panel panel;
+    render::Panel panel;
     panel.title = q.title;
     panel.y_label = q.unit;
     if (q.reference != nullptr) {
       panel.series.push_back({"reference", t, columns[q.reference], reference});
     }
     for (std::size_t f = 0; f < filters.size(); ++f) {
-      panel.series.push_back({filters[f], t, columns[col::of_filter(filters[f], q.quantity)], palette(f)});
+      panel.series.push_back({filters[f], t, columns[col::of_filter(filters[f], q.quantity)],
+                              render::palette(f)});
     }
     if (q.bounded) {
-      panel.series.push_back({"max", t, columns[col::bound_max(q.quantity)], upper, LineStyle::bound});
-      panel.series.push_back({"min", t, columns[col::bound_min(q.quantity)], lower, LineStyle::bound});
+      panel.series.push_back(bound_series(Bound::upper, "max", t, columns[col::bound_max(q.quantity)]));
+      panel.series.push_back(bound_series(Bound::lower, "min", t, columns[col::bound_min(q.quantity)]));
     }
     figure.panels.push_back(std::move(panel));
   }
   return figure;
 }
 
-}  // namespace tss::render
+}  // namespace tss::plots
