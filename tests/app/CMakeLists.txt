@@ -2,7 +2,7 @@
 # its JSON itself).
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(tss_cli_tests test_cli.cpp)
+add_executable(tss_cli_tests cli_test.cpp)
 target_link_libraries(tss_cli_tests PRIVATE tss_io nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(tss_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tss_cli_tests PRIVATE TSS_BINARY="$<TARGET_FILE:tss>" TSS_VERSION="${PROJECT_VERSION}")
@@ -17,4 +17,4 @@ target_compile_definitions(tss_hostile_input_tests PRIVATE TSS_BINARY="$<TARGET_
 add_dependencies(tss_hostile_input_tests tss)
 # Some cases render (--video) with OSMesa: the same leak suppressions as above.
 gtest_discover_tests(tss_hostile_input_tests PROPERTIES ENVIRONMENT
-  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")
+  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp")

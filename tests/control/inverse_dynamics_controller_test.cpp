@@ -6,7 +6,7 @@
 
 #include "control/inverse_dynamics_controller.hpp"
 #include "path/spline_path.hpp"
-#include "scenario_files.hpp"
+#include "support/scenario_files.hpp"
 
 namespace tss {
 namespace {

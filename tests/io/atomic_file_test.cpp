@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "io/output_error.hpp"
-#include "io/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace tss::io {
 namespace {

@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "io/csv_writer.hpp"
-#include "io/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "io/trace.hpp"
 #include "io/trace_sink.hpp"
 

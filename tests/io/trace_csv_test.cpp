@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "io/input_error.hpp"
-#include "io/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "io/trace.hpp"
 
 namespace tss::io {

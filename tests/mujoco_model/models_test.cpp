@@ -14,7 +14,7 @@
 #include "control/inverse_dynamics_controller.hpp"
 #include "mujoco_model/model_layout.hpp"
 #include "mujoco_model/mujoco_ptr.hpp"
-#include "scenario_files.hpp"
+#include "support/scenario_files.hpp"
 
 namespace tss {
 namespace {

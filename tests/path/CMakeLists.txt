@@ -1,3 +1,3 @@
-add_executable(tss_path_tests scaled_time_law_test.cpp)
+add_executable(tss_path_tests path_test.cpp scaled_time_law_test.cpp)
 target_link_libraries(tss_path_tests PRIVATE tss_path GTest::gtest_main)
 gtest_discover_tests(tss_path_tests)

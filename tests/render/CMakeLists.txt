@@ -8,4 +8,4 @@ target_include_directories(tss_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tss_render_tests PRIVATE
   TSS_RENDER_TEST_MODEL="${PROJECT_SOURCE_DIR}/models/render_test_arm.xml")
 gtest_discover_tests(tss_render_tests PROPERTIES ENVIRONMENT
-  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/support/lsan.supp")

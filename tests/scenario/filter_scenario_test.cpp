@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "io/temp_dir.hpp"
-#include "scenario/expect_input_error.hpp"
+#include "support/temp_dir.hpp"
+#include "support/expect_input_error.hpp"
 #include "scenario/yaml_map.hpp"
 
 namespace tss::scenario {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "io/input_error.hpp"
-#include "scenario_files.hpp"
+#include "support/scenario_files.hpp"
 
 namespace tss {
 namespace {

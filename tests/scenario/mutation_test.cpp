@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "io/input_error.hpp"
-#include "io/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 #include "runner/check.hpp"
 #include "runner/run.hpp"
 #include "sweep/sweep_file.hpp"

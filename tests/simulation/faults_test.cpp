@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "scenario_files.hpp"
+#include "support/scenario_files.hpp"
 #include "sensor/position_sensor.hpp"
 #include "simulation/manipulator_run.hpp"
 

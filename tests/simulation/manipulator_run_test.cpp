@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "scenario/yaml_map.hpp"
-#include "scenario_files.hpp"
+#include "support/scenario_files.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/manipulator_run.hpp"
 

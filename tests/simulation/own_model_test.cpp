@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "io/input_error.hpp"
-#include "scenario_files.hpp"
+#include "support/scenario_files.hpp"
 #include "simulation/manipulator_run.hpp"
 #include "simulation/trajectory_scaling.hpp"
 

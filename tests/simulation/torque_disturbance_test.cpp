@@ -9,7 +9,7 @@
 
 #include "mujoco_model/mujoco_ptr.hpp"
 #include "io/input_error.hpp"
-#include "scenario_files.hpp"
+#include "support/scenario_files.hpp"
 #include "simulation/manipulator_run.hpp"
 #include "simulation/torque_disturbance.hpp"
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "scenario_files.hpp"
+#include "support/scenario_files.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -58,7 +58,7 @@ std::string planar2_yaml(const Planar2Options& o) {
 
 std::filesystem::path write_scenario(const std::string& name, const std::string& text) {
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("tss_manipulator_tests_" + std::to_string(::getpid()));
+      std::filesystem::temp_directory_path() / ("tss_scenario_files_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / (name + ".yaml");
   std::ofstream(file) << text;

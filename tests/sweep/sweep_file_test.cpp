@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "scenario/expect_input_error.hpp"
+#include "support/expect_input_error.hpp"
 #include "scenario/manipulator_scenario.hpp"
 #include "scenario/yaml_map.hpp"
 #include "sweep/sweep_file.hpp"

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "io/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace tss::test {
 

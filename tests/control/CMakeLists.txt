@@ -1,0 +1,3 @@
+add_executable(tss_control_tests inverse_dynamics_controller_test.cpp)
+target_link_libraries(tss_control_tests PRIVATE tss_control tss_path tss_test_scenario_files GTest::gtest_main)
+gtest_discover_tests(tss_control_tests)

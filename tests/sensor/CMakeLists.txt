@@ -1,0 +1,3 @@
+add_executable(tss_sensor_tests position_sensor_test.cpp)
+target_link_libraries(tss_sensor_tests PRIVATE tss_sensor GTest::gtest_main)
+gtest_discover_tests(tss_sensor_tests)
