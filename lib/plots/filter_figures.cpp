@@ -27,7 +27,7 @@ std::vector<std::string> trace_filters(const io::Trace& trace) {
 render::Figure filter_run_figure(TraceColumns& columns, std::vector<std::string> filters) {
   if (filters.empty()) filters = trace_filters(columns.trace());
   const std::span<const double> t = columns[col::t];
-  const render::Colour reference = render::palette(7);
+  const render::Colour reference = render::lighten(render::palette(7), 0.3f);
 
   struct Quantity {
     const char* title;
@@ -49,12 +49,17 @@ render::Figure filter_run_figure(TraceColumns& columns, std::vector<std::string>
     render::Panel panel;
     panel.title = q.title;
     panel.y_label = q.unit;
+    // Each line wider than the ones drawn after it, beneath them: after landing a filter
+    // coincides with the reference, and two filters often coincide with each other.
+    const auto count = static_cast<float>(filters.size());
     if (q.reference != nullptr) {
-      panel.series.push_back({"reference", t, columns[q.reference], reference});
+      panel.series.push_back({"reference", t, columns[q.reference], reference, render::LineStyle::solid,
+                              count + 1.0f});
     }
     for (std::size_t f = 0; f < filters.size(); ++f) {
       panel.series.push_back({filters[f], t, columns[col::of_filter(filters[f], q.quantity)],
-                              render::palette(f)});
+                              render::palette(f), render::LineStyle::solid,
+                              count - static_cast<float>(f)});
     }
     if (q.bounded) {
       panel.series.push_back(bound_series(Bound::upper, "max", t, columns[col::bound_max(q.quantity)]));

@@ -64,20 +64,6 @@ void add_if_finite(render::Panel& panel, render::Series series) {
   }
 }
 
-// Fits the y axis to the data (the first series), widened toward the bounds by at most half
-// the data's magnitude: a bound far from the data (e.g. a speed cap the run never nears) is
-// drawn clipped at the axis instead of flattening the data.
-void focus_on_data(render::Panel& panel) {
-  render::Panel data;
-  data.series.assign(panel.series.begin(), panel.series.begin() + 1);
-  const std::optional<render::AxisRange> own = render::y_extent(data);
-  const std::optional<render::AxisRange> all = render::y_extent(panel);
-  if (!own || !all) return;
-  const double margin = 0.5 * std::max({std::abs(own->min), std::abs(own->max), 1e-9});
-  panel.y_range = render::AxisRange{std::max(all->min, own->min - margin),
-                                    std::min(all->max, own->max + margin)};
-}
-
 }  // namespace
 
 std::string short_joint_name(long joint) {
@@ -165,7 +151,8 @@ render::Figure parameter_figure(TraceColumns& columns) {
   render::Panel u;
   u.title = "time law u_d and parameter u";
   u.y_label = "[u]";
-  u.series.push_back({col::u_d, t, columns[col::u_d], render::palette(7)});
+  // u_d wider, beneath u: without scaling the two coincide.
+  u.series.push_back({col::u_d, t, columns[col::u_d], render::palette(7), render::LineStyle::solid, 2.0f});
   u.series.push_back({col::u, t, columns[col::u], render::palette(0)});
   figure.panels.push_back(std::move(u));
 
@@ -189,7 +176,6 @@ render::Figure parameter_figure(TraceColumns& columns) {
     panel.series.push_back({column, t, columns[column], render::palette(0)});
     add_if_finite(panel, bound_series(Bound::upper, d.upper, t, columns[col::bound_max(column)]));
     add_if_finite(panel, bound_series(Bound::lower, d.lower, t, columns[col::bound_min(column)]));
-    focus_on_data(panel);
     figure.panels.push_back(std::move(panel));
   }
   return figure;

@@ -67,10 +67,8 @@ class ManipulatorColumns {
 std::string short_joint_name(long joint);
 
 // The four panels of parameter.png: u_d and u; du/dt against R-, R+; d2u/dt2 against S-, S+;
-// d3u/dt3 against U-, U+ (non-finite bounds left out). The derivative panels' y axes fit the
-// data, widened toward their bounds by at most half the data's magnitude; a farther bound is
-// left out of the axis range and named in the panel's title instead (its value at the end),
-// so that nothing is drawn cut at the frame.
+// d3u/dt3 against U-, U+ (non-finite bounds left out). Every axis holds its bounds whole, so
+// that no line is cut at the frame.
 render::Figure parameter_figure(TraceColumns& columns);
 // One panel per joint: the quantity against its limits.
 render::Figure joint_figure(ManipulatorColumns& columns, JointQuantity quantity);

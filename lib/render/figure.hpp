@@ -17,8 +17,9 @@ struct Colour {
   float b = 0.0f;
 };
 
-// solid: the data, drawn thick. bound: a limit, drawn thinner beneath the data (mjr_figure
-// has no dashes), in a lighter colour of the caller's choice (see lighten()).
+// solid: the data. bound: a limit, drawn beneath the data and wider than it, in a lighter
+// colour of the caller's choice (see lighten()), so that data riding on a bound leave it
+// visible on both sides (mjr_figure has no dashes).
 enum class LineStyle { solid, bound };
 
 struct Series {
@@ -27,6 +28,10 @@ struct Series {
   std::span<const double> y;   // same length as x
   Colour colour;
   LineStyle style = LineStyle::solid;
+  // The line width as a multiple of its style's. Within a style wider lines are drawn first,
+  // beneath narrower ones, so that series which coincide all stay visible; series of one width
+  // are drawn in order, later ones on top.
+  float width = 1.0f;
 };
 
 struct AxisRange {
@@ -40,7 +45,9 @@ struct Panel {
   std::vector<Series> series;  // at most 100 (mjMAXLINE)
   // The axis covers at least this range, widened to round ticks. Unset: fit all series.
   std::optional<AxisRange> y_range;
-  bool legend = true;  // box at the top right naming every series that has a name
+  // Names every series that has a name, outside the plot area: at the right of the title
+  // row when it fits there, else in rows of its own between the title and the plot area.
+  bool legend = true;
 };
 
 struct Figure {

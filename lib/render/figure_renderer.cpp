@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "render/axis_ticks.hpp"
 
@@ -54,7 +56,7 @@ void copy_text(char (&dst)[N], const std::string& src) {
   dst[n] = '\0';
 }
 
-int text_width(const mjrContext& gl, const char* text) {
+int label_width(const mjrContext& gl, const char* text) {
   int width = 0;
   for (const char* c = text; *c != '\0'; ++c) {
     width += gl.charWidth[static_cast<unsigned char>(*c) & 0x7F];
@@ -165,7 +167,7 @@ void FigureRenderer::render(const Figure& figure, Image& out) {
     for (int i = 0; i <= yt.intervals; ++i) {
       char label[20];
       format_label(label, sizeof label, yt.decimals, yt.min + yt.step * i);
-      if (text_width(gl, label) > text_width(gl, widest)) std::strcpy(widest, label);
+      if (label_width(gl, label) > label_width(gl, widest)) std::strcpy(widest, label);
     }
   }
 
@@ -177,89 +179,111 @@ void FigureRenderer::render(const Figure& figure, Image& out) {
     fig.range[1][1] = static_cast<float>(yt.max);
   };
 
-  // Everything but the lines and an in-plot legend depends only on the text, ticks and
-  // legend entries; in a video with fixed axes it is the same every frame, so it is drawn
-  // once, read back, and later frames start from a copy of it.
+  // The background of panel p (frame, grid, ticks, labels, no lines) by mjr_figure into rect.
+  auto draw_axes = [&](int p, const mjrRect& rect) {
+    const bool bottom_panel = p == panels - 1;
+    mjv_defaultFigure(&fig);
+    fig.flg_legend = 0;
+    fig.flg_ticklabel[0] = bottom_panel ? 1 : 0;
+    fig.flg_ticklabel[1] = 1;
+    fig.flg_extend = 0;
+    fig.gridsize[0] = xt.intervals + 1;
+    fig.gridsize[1] = y_ticks_[static_cast<std::size_t>(p)].intervals + 1;
+    fig.gridwidth = 1.0f;
+    set_rgb(fig.gridrgb, style_.grid);
+    set_rgba(fig.figurergba, style_.background, 1.0f);
+    set_rgba(fig.panergba, style_.background, 1.0f);
+    set_rgb(fig.textrgb, style_.text);
+    set_ranges(y_ticks_[static_cast<std::size_t>(p)]);
+    std::snprintf(fig.xformat, sizeof fig.xformat, "%%.%df", xt.decimals);
+    std::snprintf(fig.yformat, sizeof fig.yformat, "%%.%df",
+                  y_ticks_[static_cast<std::size_t>(p)].decimals);
+    std::strcpy(fig.minwidth, widest);
+    if (bottom_panel) copy_text(fig.xlabel, figure.x_label);
+    mjr_figure(rect, &fig, &gl);
+  };
+
+  // Everything but the lines depends only on the text, ticks and legend entries; in a video
+  // with fixed axes it is the same every frame, so it is drawn once, read back, and later
+  // frames start from a copy of it.
   static_key(figure, xt);
   const bool cached = key_ == background_key_ && !background_.empty();
   if (cached) {
     mjr_drawPixels(background_.data(), nullptr, whole, &gl);
   } else {
+    // Where mjr_figure puts the plot areas' left and right edges: the same in every panel
+    // (one y tick width, the full image width), found by drawing the first panel once.
+    const int title_row = gl.charHeight + pad;
+    draw_axes(0, {0, panel_bottom(0), width_, panel_top(0) - panel_bottom(0) - title_row});
+    const int left = fig.xaxispixel[0];
+    const int right = fig.xaxispixel[1];
     mjr_rectangle(whole, style_.background.r, style_.background.g, style_.background.b, 1.0f);
-    plots_.clear();
-    title_rights_.clear();
+    plot_areas_.clear();
+    legend_areas_.clear();
     for (int p = 0; p < panels; ++p) {
       const Panel& panel = figure.panels[static_cast<std::size_t>(p)];
-      const bool bottom_panel = p == panels - 1;
       const int top = panel_top(p);
       const int bottom = panel_bottom(p);
 
+      // The title row: y label, then the title, then the legend right-aligned with the plot
+      // area when it fits there in one row; otherwise the legend takes rows of its own
+      // between the title row and the plot area, as many as leave the plot area three text
+      // lines high. Legends are never drawn over data.
+      const int text_bottom = top - pad - gl.charHeight;  // the baseline mjr_figure gives a title
+      int title_left = left;
+      if (!panel.y_label.empty()) {
+        title_left = std::max(left, pad + text_width(panel.y_label) + 2 + 2 * gl.charHeight);
+      }
+      const int title_right = panel.title.empty() ? title_left : title_left + text_width(panel.title) + 2;
+      int widest_row = 0;
+      const bool legend_in_title_row =
+          panel.legend && legend_rows(panel, right - title_right - 2 * pad, widest_row) == 1;
+      int legend_rows_below = 0;
+      if (panel.legend && !legend_in_title_row) {
+        const int room = (top - bottom - title_row - (p == panels - 1 ? extra : 0)) / gl.charHeight - 3;
+        legend_rows_below = std::clamp(legend_rows(panel, right - left, widest_row), 0, std::max(0, room));
+      }
+
       // Background, grid, ticks and x label, and no lines yet, so that the frame drawn next
       // stays beneath every line (a bound on the axis limit remains visible). The title row
-      // is left to us (mjr_figure would centre the title): y label, then the title, then
-      // the legend at the right, so that a legend seldom has to cover data.
-      mjv_defaultFigure(&fig);
-      fig.flg_legend = 0;
-      fig.flg_ticklabel[0] = bottom_panel ? 1 : 0;
-      fig.flg_ticklabel[1] = 1;
-      fig.flg_extend = 0;
-      fig.gridsize[0] = xt.intervals + 1;
-      fig.gridsize[1] = y_ticks_[static_cast<std::size_t>(p)].intervals + 1;
-      fig.gridwidth = 1.0f;
-      set_rgb(fig.gridrgb, style_.grid);
-      set_rgba(fig.figurergba, style_.background, 1.0f);
-      set_rgba(fig.panergba, style_.background, 1.0f);
-      set_rgb(fig.textrgb, style_.text);
-      set_ranges(y_ticks_[static_cast<std::size_t>(p)]);
-      std::snprintf(fig.xformat, sizeof fig.xformat, "%%.%df", xt.decimals);
-      std::snprintf(fig.yformat, sizeof fig.yformat, "%%.%df",
-                    y_ticks_[static_cast<std::size_t>(p)].decimals);
-      std::strcpy(fig.minwidth, widest);
-      if (bottom_panel) copy_text(fig.xlabel, figure.x_label);
-      const int title_row = gl.charHeight + pad;
-      mjr_figure({0, bottom, width_, top - bottom - title_row}, &fig, &gl);
-
-      // The plot area mjr_figure chose, in pixels.
-      const int left = fig.xaxispixel[0];
-      const int right = fig.xaxispixel[1];
-      const int low = fig.yaxispixel[0];
-      const int high = fig.yaxispixel[1];
-      const mjrRect plot{left, low, right - left + 1, high - low + 1};
-      plots_.push_back(plot);
+      // is left to us (mjr_figure would centre the title).
+      draw_axes(p, {0, bottom, width_, top - bottom - title_row - legend_rows_below * gl.charHeight});
+      const PixelRect plot{fig.xaxispixel[0], fig.yaxispixel[0], fig.xaxispixel[1] - fig.xaxispixel[0] + 1,
+                           fig.yaxispixel[1] - fig.yaxispixel[0] + 1};
+      plot_areas_.push_back(plot);
       const Colour f = style_.frame;
-      mjr_rectangle({left, low, plot.width, 1}, f.r, f.g, f.b, 1.0f);
-      mjr_rectangle({left, high, plot.width, 1}, f.r, f.g, f.b, 1.0f);
-      mjr_rectangle({left, low, 1, plot.height}, f.r, f.g, f.b, 1.0f);
-      mjr_rectangle({right, low, 1, plot.height}, f.r, f.g, f.b, 1.0f);
+      const int plot_right = plot.left + plot.width - 1;
+      const int plot_top = plot.bottom + plot.height - 1;
+      mjr_rectangle({plot.left, plot.bottom, plot.width, 1}, f.r, f.g, f.b, 1.0f);
+      mjr_rectangle({plot.left, plot_top, plot.width, 1}, f.r, f.g, f.b, 1.0f);
+      mjr_rectangle({plot.left, plot.bottom, 1, plot.height}, f.r, f.g, f.b, 1.0f);
+      mjr_rectangle({plot_right, plot.bottom, 1, plot.height}, f.r, f.g, f.b, 1.0f);
 
-      // Text in the title row shares the baseline mjr_figure would give a title.
-      const int text_bottom = top - pad - gl.charHeight;
       auto draw_text = [&](const std::string& text, int x) {
         char safe[1000];
         copy_text(safe, text);
-        const int w = text_width(gl, safe) + 2;
-        mjr_label({x, text_bottom, w, gl.charHeight}, mjFONT_NORMAL, safe, 0.0f, 0.0f, 0.0f,
-                  0.0f, style_.text.r, style_.text.g, style_.text.b, &gl);
-        return x + w;
+        mjr_label({x, text_bottom, text_width(text) + 2, gl.charHeight}, mjFONT_NORMAL, safe, 0.0f,
+                  0.0f, 0.0f, 0.0f, style_.text.r, style_.text.g, style_.text.b, &gl);
       };
-      int title_left = left;
-      if (!panel.y_label.empty()) {
-        title_left = std::max(left, draw_text(panel.y_label, pad) + 2 * gl.charHeight);
+      if (!panel.y_label.empty()) draw_text(panel.y_label, pad);
+      if (!panel.title.empty()) draw_text(panel.title, title_left);
+      PixelRect legend;
+      if (legend_in_title_row) {
+        legend = draw_legend(panel, plot_right + 1 - (widest_row - 2 * pad), top - pad, widest_row, 1);
+      } else if (legend_rows_below > 0) {
+        legend = draw_legend(panel, plot.left, text_bottom, right - left, legend_rows_below);
       }
-      const int title_right =
-          panel.title.empty() ? title_left : draw_text(panel.title, title_left);
-      title_rights_.push_back(title_right);
-      if (panel.legend) draw_legend(panel, title_right, top, plot, LegendPlace::title_row);
+      legend_areas_.push_back(legend);
     }
     background_.resize(bottom_up_.size());
     mjr_readPixels(background_.data(), nullptr, whole, &gl);
     background_key_ = key_;
   }
 
-  // The lines, in two transparent figures over exactly each plot area (mjr_figure only
-  // insets a figure without title, labels or grid by pad): first the bounds, thin, then
-  // the data, thick (mjr_figure has one line width per call). Within a pass later series
-  // are drawn on top (mjr_figure draws slot 0 last).
+  // The lines, in transparent figures over exactly each plot area (mjr_figure only insets a
+  // figure without title, labels or grid by pad), one per line width (mjr_figure has one line
+  // width per call): first the bounds, then the data, each the widest first. Within a pass
+  // later series are drawn on top (mjr_figure draws slot 0 last).
   mjv_defaultFigure(&fig);
   fig.flg_legend = 0;
   fig.flg_extend = 0;
@@ -271,33 +295,38 @@ void FigureRenderer::render(const Figure& figure, Image& out) {
   set_rgba(fig.panergba, style_.background, 0.0f);
   for (int p = 0; p < panels; ++p) {
     const Panel& panel = figure.panels[static_cast<std::size_t>(p)];
-    const mjrRect& plot = plots_[static_cast<std::size_t>(p)];
+    const PixelRect& plot = plot_areas_[static_cast<std::size_t>(p)];
     set_ranges(y_ticks_[static_cast<std::size_t>(p)]);
     const mjrRect lines{plot.left - pad, plot.bottom - pad, plot.width + 2 * pad,
                         plot.height + 2 * pad};
     for (const LineStyle style : {LineStyle::bound, LineStyle::solid}) {
-      std::memset(fig.linepnt, 0, sizeof fig.linepnt);
-      fig.linewidth = style == LineStyle::bound ? style_.bound_line_width : style_.line_width;
-      int slot = 0;
-      for (const Series& series : panel.series) slot += series.style == style ? 1 : 0;
-      if (slot == 0) continue;
+      std::vector<float> widths;
       for (const Series& series : panel.series) {
-        if (series.style != style) continue;
-        // Decimation bounds each line to mjMAXLINEPNT points.
-        const std::size_t n = decimate_min_max(series.x, series.y, points_);
-        --slot;
-        for (std::size_t i = 0; i < n; ++i) {
-          fig.linedata[slot][2 * i] = static_cast<float>(points_[i].x);
-          fig.linedata[slot][2 * i + 1] = static_cast<float>(points_[i].y);
-        }
-        fig.linepnt[slot] = static_cast<int>(n);
-        set_rgb(fig.linergb[slot], series.colour);
+        if (series.style == style) widths.push_back(line_width(series));
       }
-      mjr_figure(lines, &fig, &gl);
-    }
-    if (panel.legend) {
-      draw_legend(panel, title_rights_[static_cast<std::size_t>(p)],
-                  panel_top(p), plot, LegendPlace::in_plot);
+      std::sort(widths.begin(), widths.end(), std::greater<>());
+      widths.erase(std::unique(widths.begin(), widths.end()), widths.end());
+      for (const float width : widths) {
+        std::memset(fig.linepnt, 0, sizeof fig.linepnt);
+        fig.linewidth = width;
+        int slot = 0;
+        for (const Series& series : panel.series) {
+          slot += series.style == style && line_width(series) == width ? 1 : 0;
+        }
+        for (const Series& series : panel.series) {
+          if (series.style != style || line_width(series) != width) continue;
+          // Decimation bounds each line to mjMAXLINEPNT points.
+          const std::size_t n = decimate_min_max(series.x, series.y, points_);
+          --slot;
+          for (std::size_t i = 0; i < n; ++i) {
+            fig.linedata[slot][2 * i] = static_cast<float>(points_[i].x);
+            fig.linedata[slot][2 * i + 1] = static_cast<float>(points_[i].y);
+          }
+          fig.linepnt[slot] = static_cast<int>(n);
+          set_rgb(fig.linergb[slot], series.colour);
+        }
+        mjr_figure(lines, &fig, &gl);
+      }
     }
   }
 
@@ -332,99 +361,79 @@ void FigureRenderer::static_key(const Figure& figure, const AxisTicks& x_ticks) 
       add_text(series.name);
       add(&series.colour, sizeof series.colour);
       add(&series.style, sizeof series.style);
+      add(&series.width, sizeof series.width);
     }
   }
 }
 
+int FigureRenderer::text_width(const std::string& text) const {
+  char safe[1000];
+  copy_text(safe, text);
+  return label_width(*gl_, safe);
+}
+
+float FigureRenderer::line_width(const Series& series) const {
+  return series.width * (series.style == LineStyle::solid ? style_.line_width : style_.bound_line_width);
+}
+
+int FigureRenderer::legend_entry_width(const Series& series) const {
+  const int pad = gl_->charHeight / 2;
+  const int swatch = 3 * gl_->charHeight / 2;
+  return swatch + pad + text_width(series.name) + 2 + 2 * pad;
+}
+
+int FigureRenderer::legend_rows(const Panel& panel, int max_width, int& widest) const {
+  int rows = 0;
+  widest = 0;
+  int current = 0;
+  for (const Series& series : panel.series) {
+    if (series.name.empty()) continue;
+    const int w = legend_entry_width(series);
+    if (current > 0 && current + w > max_width) {
+      widest = std::max(widest, current);
+      current = 0;
+    }
+    if (current == 0) ++rows;
+    current += w;
+  }
+  widest = std::max(widest, current);
+  return rows;
+}
+
 // mjr_figure's own legend uses a shadowed font meant for dark backgrounds; this one is dark
-// text beside a swatch of each line's colour, entries side by side. It goes in the title
-// row, right-aligned with the plot area, when it fits there beside the title; otherwise in
-// a box at the top right of the plot area, wrapped into rows, as many rows as fit. Draws
-// only if the legend belongs to place.
-void FigureRenderer::draw_legend(const Panel& panel, int title_right, int panel_top,
-                                 const mjrRect& plot, LegendPlace place) {
+// text beside a swatch of each line's colour and width, entries side by side.
+PixelRect FigureRenderer::draw_legend(const Panel& panel, int left, int top, int max_width, int max_rows) {
   const mjrContext& gl = *gl_;
   const int pad = gl.charHeight / 2;
   const int swatch = 3 * gl.charHeight / 2;
-  char name[100];
-  auto entry_width = [&](const Series& series) {
-    copy_text(name, series.name);
-    return swatch + pad + text_width(gl, name) + 2 + 2 * pad;
-  };
-  auto draw_entry = [&](const Series& series, int x, int y) {
-    const Colour c = series.colour;
-    const float width = series.style == LineStyle::solid ? style_.line_width
-                                                         : style_.bound_line_width;
-    const int thickness = std::max(1, static_cast<int>(std::lround(width)));
-    mjr_rectangle({x, y + (gl.charHeight - thickness) / 2, swatch, thickness}, c.r, c.g, c.b,
-                  1.0f);
-    copy_text(name, series.name);
-    mjr_label({x + swatch + pad, y, text_width(gl, name) + 2, gl.charHeight}, mjFONT_NORMAL, name,
-              0.0f, 0.0f, 0.0f, 0.0f, style_.text.r, style_.text.g, style_.text.b, &gl);
-  };
-
-  // Row breaks for a given maximum row width: rows, and the widest row.
-  auto layout = [&](int max_width, int& rows, int& widest) {
-    rows = 0;
-    widest = 0;
-    int current = 0;
-    for (const Series& series : panel.series) {
-      if (series.name.empty()) continue;
-      const int w = entry_width(series);
-      if (current > 0 && current + w > max_width) {
-        widest = std::max(widest, current);
-        current = 0;
-      }
-      if (current == 0) ++rows;
-      current += w;
-    }
-    widest = std::max(widest, current);
-  };
-
-  const int plot_right = plot.left + plot.width;
-  const int plot_top = plot.bottom + plot.height;
-  int rows = 0;
-  int widest = 0;
-  layout(plot_right - title_right - 2 * pad, rows, widest);
-  if (rows == 0) return;
-  if ((rows == 1) != (place == LegendPlace::title_row)) return;
-  if (rows == 1) {
-    int x = plot_right - widest + 2 * pad;
-    for (const Series& series : panel.series) {
-      if (series.name.empty()) continue;
-      draw_entry(series, x, panel_top - pad - gl.charHeight);
-      x += entry_width(series);
-    }
-    return;
-  }
-
-  const int max_width = plot.width - 4 * pad;
-  layout(max_width, rows, widest);
-  const int fitting = std::min(rows, (plot.height - 2 * pad) / gl.charHeight);
-  if (fitting <= 0) return;
-  const int box_width = widest;
-  const int box_height = fitting * gl.charHeight + pad;
-  const int box_left = plot_right - pad - box_width;
-  const int box_bottom = plot_top - pad - box_height;
-  const Colour b = style_.background;
-  const Colour f = style_.grid;
-  mjr_rectangle({box_left, box_bottom, box_width, box_height}, b.r, b.g, b.b, 0.85f);
-  mjr_rectangle({box_left, box_bottom, box_width, 1}, f.r, f.g, f.b, 1.0f);
-  mjr_rectangle({box_left, box_bottom + box_height - 1, box_width, 1}, f.r, f.g, f.b, 1.0f);
-  mjr_rectangle({box_left, box_bottom, 1, box_height}, f.r, f.g, f.b, 1.0f);
-  mjr_rectangle({box_left + box_width - 1, box_bottom, 1, box_height}, f.r, f.g, f.b, 1.0f);
   int row = 1;
   int x = 0;
+  int widest = 0;
   for (const Series& series : panel.series) {
     if (series.name.empty()) continue;
-    const int w = entry_width(series);
+    const int w = legend_entry_width(series);
     if (x > 0 && x + w > max_width) {
       x = 0;
-      if (++row > fitting) break;
+      if (++row > max_rows) break;
     }
-    draw_entry(series, box_left + pad + x, box_bottom + box_height - pad / 2 - row * gl.charHeight);
+    const int y = top - row * gl.charHeight;
+    const Colour c = series.colour;
+    const int thickness = std::max(1, static_cast<int>(std::lround(line_width(series))));
+    mjr_rectangle({left + x, y + (gl.charHeight - thickness) / 2, swatch, thickness}, c.r, c.g, c.b, 1.0f);
+    char name[1000];
+    copy_text(name, series.name);
+    mjr_label({left + x + swatch + pad, y, text_width(series.name) + 2, gl.charHeight}, mjFONT_NORMAL,
+              name, 0.0f, 0.0f, 0.0f, 0.0f, style_.text.r, style_.text.g, style_.text.b, &gl);
     x += w;
+    widest = std::max(widest, x - 2 * pad);  // without the space after the last entry
   }
+  const int rows = std::min(row, max_rows);
+  return {left, top - rows * gl.charHeight, widest, rows * gl.charHeight};
+}
+
+bool overlaps(const PixelRect& a, const PixelRect& b) {
+  return a.width > 0 && a.height > 0 && b.width > 0 && b.height > 0 && a.left < b.left + b.width &&
+         b.left < a.left + a.width && a.bottom < b.bottom + b.height && b.bottom < a.bottom + a.height;
 }
 
 Image FigureRenderer::render(const Figure& figure) {

@@ -22,13 +22,24 @@ namespace tss::render {
 struct FigureStyle {
   int font_scale = 150;           // mjtFontScale percent: 50, 100, 150, 200, 250 or 300
   float line_width = 2.0f;        // px, LineStyle::solid
-  float bound_line_width = 1.5f;  // px, LineStyle::bound
+  float bound_line_width = 4.5f;  // px, LineStyle::bound: wider than the data, drawn beneath it
   Colour background{1.0f, 1.0f, 1.0f};
   Colour text{0.1f, 0.1f, 0.1f};
   Colour grid{0.86f, 0.86f, 0.86f};
   Colour frame{0.35f, 0.35f, 0.35f};
   int samples = 4;  // multisampling (anti-aliased lines), 0 to disable
 };
+
+// A rectangle of an image in pixels, from its bottom left corner (OpenGL's rows, bottom up).
+struct PixelRect {
+  int left = 0;
+  int bottom = 0;
+  int width = 0;
+  int height = 0;
+};
+
+// Whether a and b share a pixel.
+bool overlaps(const PixelRect& a, const PixelRect& b);
 
 class FigureRenderer {
  public:
@@ -44,18 +55,29 @@ class FigureRenderer {
   int height() const { return height_; }
 
   // Draws figure into out (resized to width x height). Long series are decimated with
-  // decimate_min_max to mjMAXLINEPNT points. Axes, text and a title-row legend are drawn
-  // once and reused while they stay the same (as in a video with fixed ranges); with
-  // multisampling, line edges over the reused copy may differ by a few levels of 255. Throws std::invalid_argument if a panel has
-  // more than mjMAXLINE series or a series' x and y differ in length, or if the figure has
-  // no panels or more panels than fit (each needs several text lines of height).
+  // decimate_min_max to mjMAXLINEPNT points. Axes, text and legends are drawn once and reused
+  // while they stay the same (as in a video with fixed ranges); with multisampling, line edges
+  // over the reused copy may differ by a few levels of 255. A legend with more rows than fit
+  // above a panel's plot area shows the entries that fit. Throws std::invalid_argument if a
+  // panel has more than mjMAXLINE series or a series' x and y differ in length, or if the
+  // figure has no panels or more panels than fit (each needs several text lines of height).
   void render(const Figure& figure, Image& out);
   Image render(const Figure& figure);
 
+  // Of the last render, per panel: the plot area (every line is drawn in it) and the box the
+  // legend takes (empty: no legend). Legends never cover a plot area.
+  const std::vector<PixelRect>& plot_areas() const { return plot_areas_; }
+  const std::vector<PixelRect>& legend_areas() const { return legend_areas_; }
+
  private:
-  enum class LegendPlace { title_row, in_plot };
-  void draw_legend(const Panel& panel, int title_right, int panel_top, const mjrRect_& plot,
-                   LegendPlace place);
+  int text_width(const std::string& text) const;
+  float line_width(const Series& series) const;  // px
+  int legend_entry_width(const Series& series) const;
+  // Rows the named series of panel take when wrapped at max_width; widest: the widest row.
+  int legend_rows(const Panel& panel, int max_width, int& widest) const;
+  // Draws panel's legend in rows of at most max_width, the first with its top at top, from
+  // left; at most max_rows rows. Returns the box it took.
+  PixelRect draw_legend(const Panel& panel, int left, int top, int max_width, int max_rows);
   void static_key(const Figure& figure, const AxisTicks& x_ticks);
 
   const OffscreenContext& context_;
@@ -68,10 +90,10 @@ class FigureRenderer {
   std::vector<unsigned char> bottom_up_;
 
   // Per render: each panel's y ticks, and of the drawn background, each plot area and
-  // where its title ends (the legend's layout depends on it).
+  // legend box.
   std::vector<AxisTicks> y_ticks_;
-  std::vector<mjrRect_> plots_;
-  std::vector<int> title_rights_;
+  std::vector<PixelRect> plot_areas_;
+  std::vector<PixelRect> legend_areas_;
   // The background without lines, bottom-up as mjr_drawPixels takes it, and what it shows.
   std::vector<unsigned char> background_;
   std::string background_key_;

@@ -192,7 +192,7 @@ tss::io::Trace parameter_trace() {
   return trace;
 }
 
-TEST(ParameterFigure, LeavesOutUnboundedBoundsAndKeepsFarBoundsFromFlatteningTheData) {
+TEST(ParameterFigure, LeavesOutUnboundedBoundsAndDrawsFarBoundsWhole) {
   const tss::io::Trace trace = parameter_trace();
   tss::plots::TraceColumns columns(trace);
   const tss::render::Figure figure = tss::plots::parameter_figure(columns);
@@ -200,9 +200,12 @@ TEST(ParameterFigure, LeavesOutUnboundedBoundsAndKeepsFarBoundsFromFlatteningThe
   const tss::render::Panel& du = figure.panels[1];
   ASSERT_EQ(du.series.size(), 3u);  // du, R+, R-
   EXPECT_EQ(du.series[1].name, "R+");
-  ASSERT_TRUE(du.y_range.has_value());
-  EXPECT_DOUBLE_EQ(du.y_range->min, 0.0);
-  EXPECT_DOUBLE_EQ(du.y_range->max, 3.0);  // data up to 2, plus half of it; R+ = 100 clipped
+  // The axis fits every series: R+ = 100 is not cut at the frame.
+  EXPECT_FALSE(du.y_range.has_value());
+  const auto extent = tss::render::y_extent(du);
+  ASSERT_TRUE(extent.has_value());
+  EXPECT_DOUBLE_EQ(extent->min, 0.0);
+  EXPECT_DOUBLE_EQ(extent->max, 100.0);
   EXPECT_EQ(figure.panels[2].series.size(), 1u);  // S- and S+ are infinite throughout
   EXPECT_EQ(figure.panels[3].series.size(), 1u);
 }

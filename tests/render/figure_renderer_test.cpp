@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "render_test_support.hpp"
@@ -174,6 +175,60 @@ TEST(FigureRenderer, CachedBackgroundMatchesAFreshDrawingAndFollowsChanges) {
   const Image fresh = fresh_renderer.render(figure);
   EXPECT_LE(max_difference(changed, fresh), 12);
   EXPECT_GT(max_difference(changed, first), 100);
+}
+
+// A legend too long for the title row takes rows of its own above the plot area: no legend
+// covers any plot area, where the lines are.
+TEST(FigureRenderer, LegendsAreNeverDrawnOverAPlotArea) {
+  OffscreenContext context;
+  FigureRenderer renderer(context, 640, 480, FigureStyle{.font_scale = 100, .samples = 0});
+  const Data data(500);
+  Figure figure = four_panels(data);
+  figure.panels.resize(2);
+  figure.panels[1].title = "joint torques in their limits";
+  for (int j = 1; j <= 6; ++j) {
+    figure.panels[1].series.push_back({"j" + std::to_string(j), data.t, data.wave, kPanelColours[j % 4]});
+  }
+  renderer.render(figure);
+  const std::vector<PixelRect>& plots = renderer.plot_areas();
+  const std::vector<PixelRect>& legends = renderer.legend_areas();
+  ASSERT_EQ(plots.size(), 2u);
+  ASSERT_EQ(legends.size(), 2u);
+  const PixelRect image{0, 0, 640, 480};
+  for (std::size_t p = 0; p < 2; ++p) {
+    EXPECT_GT(legends[p].width, 0) << p;
+    EXPECT_GT(plots[p].height, 50) << p;
+    EXPECT_GE(legends[p].left, 0);
+    EXPECT_LE(legends[p].left + legends[p].width, image.width);
+    EXPECT_GE(legends[p].bottom, plots[p].bottom + plots[p].height) << "legend " << p << " below its plot's top";
+    for (std::size_t q = 0; q < 2; ++q) EXPECT_FALSE(overlaps(legends[p], plots[q])) << p << " over " << q;
+  }
+  // The short legend ends at the right of the title row, with the plot area; the long one
+  // starts a row of its own at the plot area's left.
+  EXPECT_EQ(legends[0].left + legends[0].width, plots[0].left + plots[0].width);
+  EXPECT_EQ(legends[1].left, plots[1].left);
+}
+
+// Where two series coincide, the wider one is drawn first, beneath: both show whatever their
+// order in the panel.
+TEST(FigureRenderer, WiderLinesAreDrawnBeneathNarrowerOnes) {
+  OffscreenContext context;
+  FigureRenderer renderer(context, 400, 300, FigureStyle{.font_scale = 100, .samples = 0});
+  const Data data(500);
+  const Colour wide{1, 0, 0};
+  const Colour narrow{0, 0, 1};
+  for (const bool wide_first : {true, false}) {
+    Figure figure;
+    Panel panel;
+    const Series a{"wide", data.t, data.wave, wide, LineStyle::solid, 3.0f};
+    const Series b{"narrow", data.t, data.wave, narrow};
+    panel.series = wide_first ? std::vector<Series>{a, b} : std::vector<Series>{b, a};
+    panel.legend = false;
+    figure.panels.push_back(panel);
+    const Image image = renderer.render(figure);
+    EXPECT_GT(count_colour(image, 0, image.height(), wide), 300) << wide_first;
+    EXPECT_GT(count_colour(image, 0, image.height(), narrow), 300) << wide_first;
+  }
 }
 
 TEST(FigureRenderer, RejectsBadFigures) {
