@@ -14,7 +14,6 @@
 #include "render/offscreen_context.hpp"
 
 struct mjrContext_;
-struct mjrRect_;
 struct mjvFigure_;
 
 namespace tss::render {
