@@ -21,9 +21,9 @@
 
 #include <gtest/gtest.h>
 
+#include "plots/manipulator_figures.hpp"
 #include "runner/run.hpp"
 #include "support/shell.hpp"
-#include "runner/run_figures.hpp"
 #include "scenario/yaml_map.hpp"
 
 namespace {
@@ -192,17 +192,20 @@ tss::io::Trace parameter_trace() {
   return trace;
 }
 
-TEST(ParameterFigure, LeavesOutUnboundedBoundsAndKeepsFarBoundsFromFlatteningTheData) {
+TEST(ParameterFigure, LeavesOutUnboundedBoundsAndDrawsFarBoundsWhole) {
   const tss::io::Trace trace = parameter_trace();
-  tss::render::TraceColumns columns(trace);
-  const tss::render::Figure figure = tss::runner::parameter_figure(columns);
+  tss::plots::TraceColumns columns(trace);
+  const tss::render::Figure figure = tss::plots::parameter_figure(columns);
   ASSERT_EQ(figure.panels.size(), 4u);
   const tss::render::Panel& du = figure.panels[1];
   ASSERT_EQ(du.series.size(), 3u);  // du, R+, R-
   EXPECT_EQ(du.series[1].name, "R+");
-  ASSERT_TRUE(du.y_range.has_value());
-  EXPECT_DOUBLE_EQ(du.y_range->min, 0.0);
-  EXPECT_DOUBLE_EQ(du.y_range->max, 3.0);  // data up to 2, plus half of it; R+ = 100 clipped
+  // The axis fits every series: R+ = 100 is not cut at the frame.
+  EXPECT_FALSE(du.y_range.has_value());
+  const auto extent = tss::render::y_extent(du);
+  ASSERT_TRUE(extent.has_value());
+  EXPECT_DOUBLE_EQ(extent->min, 0.0);
+  EXPECT_DOUBLE_EQ(extent->max, 100.0);
   EXPECT_EQ(figure.panels[2].series.size(), 1u);  // S- and S+ are infinite throughout
   EXPECT_EQ(figure.panels[3].series.size(), 1u);
 }
@@ -242,8 +245,8 @@ TEST_F(RunFiguresTest, JointColumnsHoldTheBackwardDifferenceJerkAndTheLimitsInFo
   const tss::runner::LoadedScenario loaded = tss::runner::load_scenario(file);
   const tss::runner::ScenarioRun run = tss::runner::run_scenario(loaded);
   const auto& scenario = std::get<tss::scenario::ManipulatorScenario>(loaded.scenario);
-  tss::runner::ManipulatorColumns columns(run.trace, scenario);
-  using tss::runner::JointQuantity;
+  tss::plots::ManipulatorColumns columns(run.trace, scenario);
+  using tss::plots::JointQuantity;
   const auto t = columns.t();
   const auto ddq = run.trace.column(run.trace.column_index("ddq_des.1"));
   const auto jerk = columns.value(JointQuantity::jerk, 0);

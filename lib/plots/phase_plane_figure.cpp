@@ -1,9 +1,13 @@
-#include "runner/phase_plane_figure.hpp"
+#include "plots/phase_plane_figure.hpp"
 
 #include <algorithm>
 #include <cstdio>
 
-namespace tss::runner {
+#include "plots/style.hpp"
+#include "render/figure_renderer.hpp"
+#include "render/png.hpp"
+
+namespace tss::plots {
 
 namespace {
 
@@ -42,4 +46,10 @@ render::Figure phase_plane_figure(const simulation::PhasePlane& plane, const std
   return figure;
 }
 
-}  // namespace tss::runner
+void write_phase_plane_figure(const simulation::PhasePlane& plane, const std::string& title,
+                              const std::filesystem::path& out) {
+  render::write_png(render::render_figure(phase_plane_figure(plane, title), kPageWidth + 200, kPageHeight, kPageStyle),
+                    out);
+}
+
+}  // namespace tss::plots
