@@ -46,10 +46,9 @@ InverseDynamicsController::InverseDynamicsController(const mjModel& plant_model,
   }
   if (!(settings.friction_velocity > 0)) throw std::invalid_argument("controller: friction_velocity must be positive");
   friction_velocity_ = settings.friction_velocity;
-  friction_ = Eigen::VectorXd::Zero(n);
-  if (settings.friction_compensation) {
-    for (int i = 0; i < n; ++i) friction_[i] = model_->dof_frictionloss[i];
-  }
+  joint_friction_ = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i) joint_friction_[i] = model_->dof_frictionloss[i];
+  friction_ = settings.friction_compensation ? joint_friction_ : Eigen::VectorXd::Zero(n);
   bias_ = Eigen::VectorXd::Zero(n);
   command_ = Eigen::VectorXd::Zero(n);
   work_ = Eigen::VectorXd::Zero(n);

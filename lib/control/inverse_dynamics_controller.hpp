@@ -48,6 +48,9 @@ class InverseDynamicsController {
     return friction_[i] * std::clamp(dq / friction_velocity_, -1.0, 1.0);
   }
   const Eigen::VectorXd& friction_torque() const { return friction_; }  // f_i [N m], 0 when off
+  // The joints' Coulomb friction in the controller's model (frictionloss) [N m], compensated or
+  // not: without compensation the feedback supplies it.
+  const Eigen::VectorXd& joint_friction() const { return joint_friction_; }
   double friction_velocity() const { return friction_velocity_; }      // [rad/s]
   // The joint acceleration the last compute() asked for, q''_d + K_D (..) + K_P (..) [rad/s^2].
   const Eigen::VectorXd& acceleration_command() const { return command_; }
@@ -68,6 +71,7 @@ class InverseDynamicsController {
   Eigen::VectorXd torque_min_, torque_max_;
   Eigen::VectorXd bias_, command_, work_;
   Eigen::VectorXd friction_;  // f_i [N m]: the model's frictionloss, or 0 without compensation
+  Eigen::VectorXd joint_friction_;  // the model's frictionloss [N m]
   double friction_velocity_ = 0.02;
 };
 

@@ -60,6 +60,10 @@ class DynamicsModel {
 
   // The friction compensation the controller adds to M ddq + h, or null when it adds none.
   virtual const CoulombFriction* coulomb_friction() const { return nullptr; }
+  // The joints' Coulomb friction, compensated or not (without compensation the feedback supplies
+  // it, so the commanded torque carries it all the same; docs/tss.md#torque-along-the-path), or
+  // null when they have none. By default the compensation.
+  virtual const CoulombFriction* joint_friction() const { return coulomb_friction(); }
 };
 
 }  // namespace tss::scaling

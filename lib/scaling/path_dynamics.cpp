@@ -29,7 +29,7 @@ PathDynamicsTable::PathDynamicsTable(const path::Path& path, DynamicsModel& mode
   if (intervals < 2) throw std::invalid_argument("PathDynamicsTable: intervals must be at least 2");
   if (model.dof() != n) throw std::invalid_argument("PathDynamicsTable: path and model disagree on the joint count");
   spacing_ = path.length() / intervals;
-  if (const CoulombFriction* friction = model.coulomb_friction()) friction_ = *friction;
+  if (const CoulombFriction* friction = model.joint_friction()) friction_ = *friction;
   const Eigen::Index nodes = intervals + 1;
   for (Eigen::MatrixXd* m : {&a_, &b_, &d_, &c_}) m->setZero(n, nodes);
   path::PathPoint p(n);

@@ -53,7 +53,8 @@ class PathDynamicsTable {
   void evaluate(double u, PathTorque& out) const;
   // The values at node i exactly (no interpolation).
   void at_node(int i, PathTorque& out) const;
-  // The model's friction compensation (a function of the joint velocity, not tabulated), or null.
+  // The joints' Coulomb friction (DynamicsModel::joint_friction; a function of the joint
+  // velocity, not tabulated), or null.
   const CoulombFriction* friction() const { return friction_.torque.size() > 0 ? &friction_ : nullptr; }
 
  private:

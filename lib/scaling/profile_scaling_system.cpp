@@ -139,7 +139,7 @@ void ProfileScalingSystem::torque_at(double u, double du, double ddu) {
   t.b2 = p.b;
   t.b = (p.b * du + p.d) * du + p.c;
   t.b_rate = (p.da + 2 * p.b) * (du * ddu) + ((p.db * du + p.dd) * du + p.dc) * du + p.d * ddu;
-  // The controller's friction compensation at the desired joint velocity and acceleration.
+  // The joints' Coulomb friction at the desired joint velocity and acceleration.
   if (const CoulombFriction* friction = table_.friction()) friction->add_along_path(point_, du, ddu, t.b, t.b_rate);
   t.b0 = t.b - p.b * (du * du);
   t.r3 = p.db;

@@ -60,7 +60,7 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
       const double speed = std::sqrt(x);
       for (std::size_t j = 0; j < rows.size(); ++j) {
         const JointRow& r = rows[j];
-        // The controller's friction compensation at the joint's velocity f' u'.
+        // The joints' Coulomb friction at the joint's velocity f' u'.
         const double friction = friction_model ? friction_model->at(static_cast<Eigen::Index>(j), r.df * speed) : 0.0;
         ddu.intersect(r.df, r.ddf * x, r.acc_lo, r.acc_hi);
         ddu.intersect(r.a, r.b * x + r.d * speed + r.c + friction, r.tau_lo, r.tau_hi);

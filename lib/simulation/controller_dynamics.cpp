@@ -7,7 +7,8 @@ ControllerDynamics::ControllerDynamics(const mjModel& plant_model, const control
       M_(Eigen::MatrixXd::Zero(controller_.dof(), controller_.dof())),
       h_(Eigen::VectorXd::Zero(controller_.dof())),
       zero_(Eigen::VectorXd::Zero(controller_.dof())),
-      friction_{controller_.friction_torque(), controller_.friction_velocity()} {}
+      friction_{controller_.friction_torque(), controller_.friction_velocity()},
+      joint_friction_{controller_.joint_friction(), controller_.friction_velocity()} {}
 
 void ControllerDynamics::mass_matrix(const Eigen::VectorXd& q, Eigen::MatrixXd& M) {
   controller_.dynamics(q, zero_, M, h_);

@@ -21,12 +21,16 @@ class ControllerDynamics final : public scaling::DynamicsModel {
   const scaling::CoulombFriction* coulomb_friction() const override {
     return friction_.torque.isZero() ? nullptr : &friction_;
   }
+  const scaling::CoulombFriction* joint_friction() const override {
+    return joint_friction_.torque.isZero() ? nullptr : &joint_friction_;
+  }
 
  private:
   control::InverseDynamicsController controller_;  // its own mjData: the plant's controller is untouched
   Eigen::MatrixXd M_;
   Eigen::VectorXd h_, zero_;
-  scaling::CoulombFriction friction_;  // the controller's compensation
+  scaling::CoulombFriction friction_;        // the controller's compensation
+  scaling::CoulombFriction joint_friction_;  // the model's joint friction, compensated or not
 };
 
 }  // namespace tss::simulation
