@@ -183,7 +183,7 @@ std::array<double, 2> JerkFilter::four_sample_landing(const Reference& reference
   return {lower, upper};
 }
 
-Stop JerkFilter::cached_stop(double de, double dde, const StopLimits& limits) {
+const Stop& JerkFilter::cached_stop(double de, double dde, const StopLimits& limits) {
   StopQuery& q = last_stop_;
   const bool same = q.valid && q.de == de && q.dde == dde && q.limits.jerk_up == limits.jerk_up &&
                     q.limits.jerk_down == limits.jerk_down && q.limits.room_up == limits.room_up &&
@@ -200,7 +200,18 @@ Stop JerkFilter::cached_stop(double de, double dde, const StopLimits& limits) {
       stop = fastest_stop(de, dde, limits, T_);
     }
     if (m.stops < 2) ++m.stops;
-    q = {de, dde, limits, stop, true};
+    // Field by field: a copy of the whole query would read back, in wider moves, values just
+    // stored in narrower ones (a stall on every stop).
+    q.de = de;
+    q.dde = dde;
+    q.limits.jerk_up = limits.jerk_up;
+    q.limits.jerk_down = limits.jerk_down;
+    q.limits.room_up = limits.room_up;
+    q.limits.room_down = limits.room_down;
+    q.stop.offset = stop.offset;
+    q.stop.first_jerk = stop.first_jerk;
+    q.stop.samples = stop.samples;
+    q.valid = true;
   }
   return q.stop;
 }

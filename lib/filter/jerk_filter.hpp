@@ -79,7 +79,7 @@ class JerkFilter final : public TrajectoryFilter {
   double surface_jerk(const Reference& reference, const Bounds& bounds);
   // fastest_stop, remembering the last answer: cruising (at a velocity bound, or toward a
   // far reference) asks for the same stop sample after sample.
-  Stop cached_stop(double de, double dde, const StopLimits& limits);
+  const Stop& cached_stop(double de, double dde, const StopLimits& limits);
 
   // Where the last braking-surface step found the state; only a hint of which evaluation to
   // try first (the result does not depend on it).
