@@ -310,14 +310,26 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
 
 JerkInterval JerkFilter::viable_state_interval(const Bounds& b) {
   AccelerationMemo& m = state_acceleration_;
-  if (!(m.valid && same(m.part.ddx, state_.ddx))) m = {viable_acceleration(state_.ddx, b, T_), false, 0, -1, true};
+  if (!(m.valid && same(m.part.ddx, state_.ddx))) {
+    // Field by field (see cached_stop).
+    m.part = viable_acceleration(state_.ddx, b, T_);
+    m.zero_within = false;
+    m.certain_low = 0;
+    m.certain_high = -1;
+    m.valid = true;
+  }
   return viable_jerk_interval(state_.dx, m.part, b, T_);
 }
 
 void JerkFilter::use_reference_acceleration(double ddr, const Bounds& b) {
   const ViableAcceleration part = viable_acceleration(ddr, b, T_);
   const double inf = std::numeric_limits<double>::infinity();
-  reference_acceleration_ = {part, within_interval(0.0, part.jerk), inf, -inf, true};
+  AccelerationMemo& m = reference_acceleration_;  // field by field (see cached_stop)
+  m.part = part;
+  m.zero_within = within_interval(0.0, part.jerk);
+  m.certain_low = inf;
+  m.certain_high = -inf;
+  m.valid = true;
 }
 
 bool JerkFilter::zero_jerk_viable_tested(const Reference& reference, const Bounds& b) {
@@ -430,9 +442,23 @@ double JerkFilter::decide_fast(const Reference& reference, const Bounds& b, bool
   const double jerk = surface_jerk(reference, b);
   if (candidate_.valid) {
     // The full-bound jerk from the side hint: what the next sample needs to take it again.
-    cruise_ = {state_.dx, state_.ddx, reference.dr, reference.ddr, de, dde,
-               dead_beat_gain_[0][1] * de, dead_beat_gain_[0][2] * dde, far,
-               feasible, candidate_.e1_part, candidate_.offset, jerk, side_ == SurfaceSide::below, true};
+    // Field by field (see cached_stop).
+    Cruise& c = cruise_;
+    c.dx = state_.dx;
+    c.ddx = state_.ddx;
+    c.dr = reference.dr;
+    c.ddr = reference.ddr;
+    c.de = de;
+    c.dde = dde;
+    c.u0_de = dead_beat_gain_[0][1] * de;
+    c.u0_dde = dead_beat_gain_[0][2] * dde;
+    c.far = far;
+    c.feasible = feasible;
+    c.e1_part = candidate_.e1_part;
+    c.offset = candidate_.offset;
+    c.jerk = jerk;
+    c.below = side_ == SurfaceSide::below;
+    c.valid = true;
   }
   return jerk;
 }
