@@ -47,18 +47,31 @@ double final_arc(double s, double arc_scale_T) {
   return arc_scale_T * (m * m * m * kSixth + beta * (m * m / 2 + m / 2 + kSixth));
 }
 
-// braking_acceleration with J T^2 and its inverse given. m is the whole part of the root of
-// m (m + 1) / 2 = room; the guards below bring any estimate within one of it onto it. The
-// square root is taken of c / (J T^2) by a product (not on the path of the division): for a
-// room below 2^40 both that estimate and the one from the quotient are within 1e-3 of the root,
-// so each is within one of m, and the guarded m (and every result) is the same.
-double braking_acceleration(double c, double J, double T, double J_T2, double inv_J_T2) {
+// m (m + 1) / 2 <= room < (m + 1) (m + 2) / 2: m is the whole part of the root of
+// m (m + 1) / 2 = room (the sums are exact for a whole m below 2^26).
+bool is_root_whole_part(double m, double room) {
+  return m >= 0 && m * (m + 1) / 2 <= room && room < (m + 1) * (m + 2) / 2;
+}
+
+// braking_acceleration with J T^2 and its inverse given, and a guess of the whole part m of
+// the root of m (m + 1) / 2 = room (any value: it is used only if found right). The guards below
+// bring any estimate within one of m onto it. Without a right guess the square root is taken
+// of c / (J T^2) by a product (not on the path of the division): for a room below 2^40 both that
+// estimate and the one from the quotient are within 1e-3 of the root, so each is within one of
+// m, and the guarded m (and every result) is the same; so is a guess found right.
+double braking_acceleration(double c, double J, double T, double J_T2, double inv_J_T2, double guess) {
   const double room = c / J_T2;
-  const double estimate = c * inv_J_T2;
-  double m = exact_floor((std::sqrt(1 + 8 * (estimate < 0x1p40 ? estimate : room)) - 1) / 2);
-  // Guard the floor against rounding of the square root (at most one step either way).
-  if ((m + 1) * (m + 2) / 2 <= room) m += 1;
-  if (m > 0 && m * (m + 1) / 2 > room) m -= 1;
+  // Guard the estimate against rounding (at most one step either way).
+  const auto guarded = [room](double m) {
+    if ((m + 1) * (m + 2) / 2 <= room) m += 1;
+    if (m > 0 && m * (m + 1) / 2 > room) m -= 1;
+    return m;
+  };
+  double m = guarded(guess);
+  if (!(room < 0x1p40 && is_root_whole_part(m, room))) {
+    const double estimate = c * inv_J_T2;
+    m = guarded(exact_floor((std::sqrt(1 + 8 * (estimate < 0x1p40 ? estimate : room)) - 1) / 2));
+  }
   const double beta = std::clamp((room - m * (m + 1) / 2) / (m + 1), 0.0, 1.0);
   return (m + beta) * J * T;
 }
@@ -95,8 +108,10 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
   // Transition sample: onto the floor or onto the final arc, whichever comes first. The arc
   // needs more than the floor when c exceeds hold_room.
   double c = s.v + T * s.a / 2;
-  const double hold_room = unit_braking_room(-floor_a * inv_ju_T) * arc_scale;
+  const double floor_s = -floor_a * inv_ju_T;
+  const double hold_room = unit_braking_room(floor_s) * arc_scale;
   double n2 = -1;  // no hold
+  double arc_guess = -1;  // of braking_acceleration's m: none
   if (c > hold_room) {
     // On the floor: hold it while the arc stays out of reach, then the second transition.
     const double floor_jerk = (floor_a - s.a) * inv_T;
@@ -105,8 +120,14 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
     n2 = c >= hold_room ? exact_floor((c - hold_room) / (-floor_a * T)) + 1 : 0;
     s = hold_jerk(s, 0, n2, T);
     c = s.v + T * s.a / 2;
+    // After the hold c is in [hold_room - w T, hold_room) (w = -floor_a, c falls by w T a
+    // sample), whose root has the whole part floor(s) - 1 or floor(s), s = w / (ju T) (the
+    // upper one when beta = s - floor(s) >= 1/2): a guess within one of it without the root.
+    const double floor_m = exact_floor(floor_s);
+    arc_guess = floor_s - floor_m >= 0.5 ? floor_m : floor_m - 1;
   }
-  const double arc_a = std::max(floor_a, -braking_acceleration(std::max(0.0, c), k.ju, T, arc_scale, k.inv_arc_scale));
+  const double arc_a =
+      std::max(floor_a, -braking_acceleration(std::max(0.0, c), k.ju, T, arc_scale, k.inv_arc_scale, arc_guess));
   const double arc_jerk = (arc_a - s.a) * inv_T;
   s = hold_jerk(s, arc_jerk, 1, T);
   const double first = n1 > 0 ? -jd : (n2 >= 0 ? (floor_a - a) * inv_T : arc_jerk);
@@ -136,7 +157,7 @@ StopConstants::Direction direction(double jd, double ju, double T) {
 double braking_room(double w, double J, double T) { return J * T * T * unit_braking_room(w / (J * T)); }
 
 double braking_acceleration(double c, double J, double T) {
-  return braking_acceleration(c, J, T, J * T * T, 1 / (J * T * T));
+  return braking_acceleration(c, J, T, J * T * T, 1 / (J * T * T), -1);
 }
 
 StopConstants::StopConstants(double jerk_up, double jerk_down, double T)
