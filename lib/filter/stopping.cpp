@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "filter/precision.hpp"
 
@@ -76,6 +77,18 @@ double braking_acceleration(double c, double J, double T, double J_T2, double in
   return (m + beta) * J * T;
 }
 
+// max(floor_a, -sqrt(p)) for floor_a < 0, without the square root's latency when it is
+// floor_a: with w = -floor_a, for p >= w^2 (1 + 4 eps) (w^2 rounded in the normal range, each
+// rounding within half an ulp) p is at least w^2 (1 + 2 eps), so sqrt(p) and its rounding are
+// at least w.
+double peak_deceleration(double p, double floor_a) {
+  const double w2 = floor_a * floor_a;
+  if (w2 >= std::numeric_limits<double>::min() && p >= w2 * (1 + 4 * std::numeric_limits<double>::epsilon())) {
+    return floor_a;
+  }
+  return std::max(floor_a, -std::sqrt(p));
+}
+
 // Fastest stop of a positive motion from (v, a): braking at -jd, acceleration floor -room.
 Stop stop_positive(double v, double a, double room, const StopConstants::Direction& k) {
   const double jd = k.jd, T = k.T;
@@ -98,7 +111,8 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
   // false), and the estimate is within a few samples.
   double n1 = 0;
   if (full_brake(0)) {
-    const double peak = std::max(floor_a, -std::sqrt(std::max(0.0, (v + a * a * k.half_T * inv_jd_T) * k.peak_gain)));
+    const double p = std::max(0.0, (v + a * a * k.half_T * inv_jd_T) * k.peak_gain);
+    const double peak = peak_deceleration(p, floor_a);
     n1 = std::max(1.0, exact_floor((a - peak) * inv_jd_T));
     for (int j = 0; j < precision::max_sample_corrections && full_brake(n1); ++j) n1 += 1;
     for (int j = 0; j < precision::max_sample_corrections && n1 > 1 && !full_brake(n1 - 1); ++j) n1 -= 1;
