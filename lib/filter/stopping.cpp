@@ -41,9 +41,10 @@ Motion hold_jerk(const Motion& m, double u, double n, double T) {
 
 // Displacement of the final arc that starts at acceleration -s ju T (on the arc: m = floor(s)
 // samples of +ju, then one sample of jerk beta ju, beta = s - m, that lands on (0, 0));
-// arc_scale_T = ju T^3.
-double final_arc(double s, double arc_scale_T) {
-  const double m = exact_floor(s);
+// arc_scale_T = ju T^3. guess: a whole number, floor(s) when guess <= s < guess + 1 (then
+// without the floor's latency; a zero s has its own sign, so it takes the floor too).
+double final_arc(double s, double arc_scale_T, double guess) {
+  const double m = guess <= s && s < guess + 1 && s != 0 ? guess : exact_floor(s);
   const double beta = s - m;
   return arc_scale_T * (m * m * m * kSixth + beta * (m * m / 2 + m / 2 + kSixth));
 }
@@ -60,7 +61,8 @@ bool is_root_whole_part(double m, double room) {
 // of c / (J T^2) by a product (not on the path of the division): for a room below 2^40 both that
 // estimate and the one from the quotient are within 1e-3 of the root, so each is within one of
 // m, and the guarded m (and every result) is the same; so is a guess found right.
-double braking_acceleration(double c, double J, double T, double J_T2, double inv_J_T2, double guess) {
+double braking_acceleration(double c, double J, double T, double J_T2, double inv_J_T2, double guess,
+                            double& whole) {
   const double room = c / J_T2;
   // Guard the estimate against rounding (at most one step either way).
   const auto guarded = [room](double m) {
@@ -74,6 +76,7 @@ double braking_acceleration(double c, double J, double T, double J_T2, double in
     m = guarded(exact_floor((std::sqrt(1 + 8 * (estimate < 0x1p40 ? estimate : room)) - 1) / 2));
   }
   const double beta = std::clamp((room - m * (m + 1) / 2) / (m + 1), 0.0, 1.0);
+  whole = m;
   return (m + beta) * J * T;
 }
 
@@ -126,6 +129,7 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
   const double hold_room = unit_braking_room(floor_s) * arc_scale;
   double n2 = -1;  // no hold
   double arc_guess = -1;  // of braking_acceleration's m: none
+  double arc_m = 0;       // braking_acceleration's m
   if (c > hold_room) {
     // On the floor: hold it while the arc stays out of reach, then the second transition.
     const double floor_jerk = (floor_a - s.a) * inv_T;
@@ -141,11 +145,13 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
     arc_guess = floor_s - floor_m >= 0.5 ? floor_m : floor_m - 1;
   }
   const double arc_a =
-      std::max(floor_a, -braking_acceleration(std::max(0.0, c), k.ju, T, arc_scale, k.inv_arc_scale, arc_guess));
+      std::max(floor_a, -braking_acceleration(std::max(0.0, c), k.ju, T, arc_scale, k.inv_arc_scale, arc_guess, arc_m));
   const double arc_jerk = (arc_a - s.a) * inv_T;
   s = hold_jerk(s, arc_jerk, 1, T);
   const double first = n1 > 0 ? -jd : (n2 >= 0 ? (floor_a - a) * inv_T : arc_jerk);
-  return {s.e + final_arc(-arc_a * inv_ju_T, k.arc_scale_T), first, n1 + n2 + 2 - arc_a * inv_ju_T};
+  // The final arc starts at s = m + beta of braking_acceleration (unless the floor binds), to
+  // rounding: its floor is mostly m.
+  return {s.e + final_arc(-arc_a * inv_ju_T, k.arc_scale_T, arc_m), first, n1 + n2 + 2 - arc_a * inv_ju_T};
 }
 
 StopConstants::Direction direction(double jd, double ju, double T) {
@@ -171,7 +177,8 @@ StopConstants::Direction direction(double jd, double ju, double T) {
 double braking_room(double w, double J, double T) { return J * T * T * unit_braking_room(w / (J * T)); }
 
 double braking_acceleration(double c, double J, double T) {
-  return braking_acceleration(c, J, T, J * T * T, 1 / (J * T * T), -1);
+  double whole = 0;
+  return braking_acceleration(c, J, T, J * T * T, 1 / (J * T * T), -1, whole);
 }
 
 StopConstants::StopConstants(double jerk_up, double jerk_down, double T)
