@@ -39,6 +39,14 @@ Motion hold_jerk(const Motion& m, double u, double n, double T) {
   return {m.e + t * (m.v + t * (m.a / 2 + t * u * kSixth)), m.v + t * (m.a + t * u / 2), m.a + t * u};
 }
 
+// hold_jerk(m, 0, n, T), bit for bit, for a normal m.a and a finite n T: the terms of the jerk
+// are zeros, and a zero added to a nonzero value leaves it (m.a / 2 is nonzero too). Fewer
+// operations on the path of the state after a hold.
+Motion hold_acceleration(const Motion& m, double n, double T) {
+  const double t = n * T;
+  return {m.e + t * (m.v + t * (m.a / 2)), m.v + t * m.a, m.a};
+}
+
 // Displacement of the final arc that starts at acceleration -s ju T (on the arc: m = floor(s)
 // samples of +ju, then one sample of jerk beta ju, beta = s - m, that lands on (0, 0));
 // arc_scale_T = ju T^3. guess: a whole number, floor(s) when guess <= s < guess + 1 (then
@@ -136,7 +144,8 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
     s = hold_jerk(s, floor_jerk, 1, T);
     c = s.v + T * s.a / 2;
     n2 = c >= hold_room ? exact_floor((c - hold_room) / (-floor_a * T)) + 1 : 0;
-    s = hold_jerk(s, 0, n2, T);
+    s = std::abs(s.a) >= std::numeric_limits<double>::min() && std::abs(n2) < 0x1p52 ? hold_acceleration(s, n2, T)
+                                                                                     : hold_jerk(s, 0, n2, T);
     c = s.v + T * s.a / 2;
     // After the hold c is in [hold_room - w T, hold_room) (w = -floor_a, c falls by w T a
     // sample), whose root has the whole part floor(s) - 1 or floor(s), s = w / (ju T) (the
