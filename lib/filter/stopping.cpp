@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "filter/precision.hpp"
 
@@ -38,29 +39,65 @@ Motion hold_jerk(const Motion& m, double u, double n, double T) {
   return {m.e + t * (m.v + t * (m.a / 2 + t * u * kSixth)), m.v + t * (m.a + t * u / 2), m.a + t * u};
 }
 
+// hold_jerk(m, 0, n, T), bit for bit, for a normal m.a and a finite n T: the terms of the jerk
+// are zeros, and a zero added to a nonzero value leaves it (m.a / 2 is nonzero too). Fewer
+// operations on the path of the state after a hold.
+Motion hold_acceleration(const Motion& m, double n, double T) {
+  const double t = n * T;
+  return {m.e + t * (m.v + t * (m.a / 2)), m.v + t * m.a, m.a};
+}
+
 // Displacement of the final arc that starts at acceleration -s ju T (on the arc: m = floor(s)
 // samples of +ju, then one sample of jerk beta ju, beta = s - m, that lands on (0, 0));
-// arc_scale_T = ju T^3.
-double final_arc(double s, double arc_scale_T) {
-  const double m = exact_floor(s);
+// arc_scale_T = ju T^3. guess: a whole number, floor(s) when guess <= s < guess + 1 (then
+// without the floor's latency; a zero s has its own sign, so it takes the floor too).
+double final_arc(double s, double arc_scale_T, double guess) {
+  const double m = guess <= s && s < guess + 1 && s != 0 ? guess : exact_floor(s);
   const double beta = s - m;
   return arc_scale_T * (m * m * m * kSixth + beta * (m * m / 2 + m / 2 + kSixth));
 }
 
-// braking_acceleration with J T^2 and its inverse given. m is the whole part of the root of
-// m (m + 1) / 2 = room; the guards below bring any estimate within one of it onto it. The
-// square root is taken of c / (J T^2) by a product (not on the path of the division): for a
-// room below 2^40 both that estimate and the one from the quotient are within 1e-3 of the root,
-// so each is within one of m, and the guarded m (and every result) is the same.
-double braking_acceleration(double c, double J, double T, double J_T2, double inv_J_T2) {
+// m (m + 1) / 2 <= room < (m + 1) (m + 2) / 2: m is the whole part of the root of
+// m (m + 1) / 2 = room (the sums are exact for a whole m below 2^26).
+bool is_root_whole_part(double m, double room) {
+  return m >= 0 && m * (m + 1) / 2 <= room && room < (m + 1) * (m + 2) / 2;
+}
+
+// braking_acceleration with J T^2 and its inverse given, and a guess of the whole part m of
+// the root of m (m + 1) / 2 = room (any value: it is used only if found right). The guards below
+// bring any estimate within one of m onto it. Without a right guess the square root is taken
+// of c / (J T^2) by a product (not on the path of the division): for a room below 2^40 both that
+// estimate and the one from the quotient are within 1e-3 of the root, so each is within one of
+// m, and the guarded m (and every result) is the same; so is a guess found right.
+double braking_acceleration(double c, double J, double T, double J_T2, double inv_J_T2, double guess,
+                            double& whole) {
   const double room = c / J_T2;
-  const double estimate = c * inv_J_T2;
-  double m = exact_floor((std::sqrt(1 + 8 * (estimate < 0x1p40 ? estimate : room)) - 1) / 2);
-  // Guard the floor against rounding of the square root (at most one step either way).
-  if ((m + 1) * (m + 2) / 2 <= room) m += 1;
-  if (m > 0 && m * (m + 1) / 2 > room) m -= 1;
+  // Guard the estimate against rounding (at most one step either way).
+  const auto guarded = [room](double m) {
+    if ((m + 1) * (m + 2) / 2 <= room) m += 1;
+    if (m > 0 && m * (m + 1) / 2 > room) m -= 1;
+    return m;
+  };
+  double m = guarded(guess);
+  if (!(room < 0x1p40 && is_root_whole_part(m, room))) {
+    const double estimate = c * inv_J_T2;
+    m = guarded(exact_floor((std::sqrt(1 + 8 * (estimate < 0x1p40 ? estimate : room)) - 1) / 2));
+  }
   const double beta = std::clamp((room - m * (m + 1) / 2) / (m + 1), 0.0, 1.0);
+  whole = m;
   return (m + beta) * J * T;
+}
+
+// max(floor_a, -sqrt(p)) for floor_a < 0, without the square root's latency when it is
+// floor_a: with w = -floor_a, for p >= w^2 (1 + 4 eps) (w^2 rounded in the normal range, each
+// rounding within half an ulp) p is at least w^2 (1 + 2 eps), so sqrt(p) and its rounding are
+// at least w.
+double peak_deceleration(double p, double floor_a) {
+  const double w2 = floor_a * floor_a;
+  if (w2 >= std::numeric_limits<double>::min() && p >= w2 * (1 + 4 * std::numeric_limits<double>::epsilon())) {
+    return floor_a;
+  }
+  return std::max(floor_a, -std::sqrt(p));
 }
 
 // Fastest stop of a positive motion from (v, a): braking at -jd, acceleration floor -room.
@@ -85,7 +122,8 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
   // false), and the estimate is within a few samples.
   double n1 = 0;
   if (full_brake(0)) {
-    const double peak = std::max(floor_a, -std::sqrt(std::max(0.0, (v + a * a * k.half_T * inv_jd_T) * k.peak_gain)));
+    const double p = std::max(0.0, (v + a * a * k.half_T * inv_jd_T) * k.peak_gain);
+    const double peak = peak_deceleration(p, floor_a);
     n1 = std::max(1.0, exact_floor((a - peak) * inv_jd_T));
     for (int j = 0; j < precision::max_sample_corrections && full_brake(n1); ++j) n1 += 1;
     for (int j = 0; j < precision::max_sample_corrections && n1 > 1 && !full_brake(n1 - 1); ++j) n1 -= 1;
@@ -95,22 +133,34 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
   // Transition sample: onto the floor or onto the final arc, whichever comes first. The arc
   // needs more than the floor when c exceeds hold_room.
   double c = s.v + T * s.a / 2;
-  const double hold_room = unit_braking_room(-floor_a * inv_ju_T) * arc_scale;
+  const double floor_s = -floor_a * inv_ju_T;
+  const double hold_room = unit_braking_room(floor_s) * arc_scale;
   double n2 = -1;  // no hold
+  double arc_guess = -1;  // of braking_acceleration's m: none
+  double arc_m = 0;       // braking_acceleration's m
   if (c > hold_room) {
     // On the floor: hold it while the arc stays out of reach, then the second transition.
     const double floor_jerk = (floor_a - s.a) * inv_T;
     s = hold_jerk(s, floor_jerk, 1, T);
     c = s.v + T * s.a / 2;
     n2 = c >= hold_room ? exact_floor((c - hold_room) / (-floor_a * T)) + 1 : 0;
-    s = hold_jerk(s, 0, n2, T);
+    s = std::abs(s.a) >= std::numeric_limits<double>::min() && std::abs(n2) < 0x1p52 ? hold_acceleration(s, n2, T)
+                                                                                     : hold_jerk(s, 0, n2, T);
     c = s.v + T * s.a / 2;
+    // After the hold c is in [hold_room - w T, hold_room) (w = -floor_a, c falls by w T a
+    // sample), whose root has the whole part floor(s) - 1 or floor(s), s = w / (ju T) (the
+    // upper one when beta = s - floor(s) >= 1/2): a guess within one of it without the root.
+    const double floor_m = exact_floor(floor_s);
+    arc_guess = floor_s - floor_m >= 0.5 ? floor_m : floor_m - 1;
   }
-  const double arc_a = std::max(floor_a, -braking_acceleration(std::max(0.0, c), k.ju, T, arc_scale, k.inv_arc_scale));
+  const double arc_a =
+      std::max(floor_a, -braking_acceleration(std::max(0.0, c), k.ju, T, arc_scale, k.inv_arc_scale, arc_guess, arc_m));
   const double arc_jerk = (arc_a - s.a) * inv_T;
   s = hold_jerk(s, arc_jerk, 1, T);
   const double first = n1 > 0 ? -jd : (n2 >= 0 ? (floor_a - a) * inv_T : arc_jerk);
-  return {s.e + final_arc(-arc_a * inv_ju_T, k.arc_scale_T), first, n1 + n2 + 2 - arc_a * inv_ju_T};
+  // The final arc starts at s = m + beta of braking_acceleration (unless the floor binds), to
+  // rounding: its floor is mostly m.
+  return {s.e + final_arc(-arc_a * inv_ju_T, k.arc_scale_T, arc_m), first, n1 + n2 + 2 - arc_a * inv_ju_T};
 }
 
 StopConstants::Direction direction(double jd, double ju, double T) {
@@ -136,7 +186,8 @@ StopConstants::Direction direction(double jd, double ju, double T) {
 double braking_room(double w, double J, double T) { return J * T * T * unit_braking_room(w / (J * T)); }
 
 double braking_acceleration(double c, double J, double T) {
-  return braking_acceleration(c, J, T, J * T * T, 1 / (J * T * T));
+  double whole = 0;
+  return braking_acceleration(c, J, T, J * T * T, 1 / (J * T * T), -1, whole);
 }
 
 StopConstants::StopConstants(double jerk_up, double jerk_down, double T)
