@@ -36,9 +36,10 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
     tss::path::apply_chain_rule(point, desired[j], motion[j]);
   }
   // The torque of the last period: the controller model's torque of the motion the TSS
-  // commanded then (the feedback of a perfectly tracking arm is zero), computed outside the
-  // timing.
+  // commanded then, with the joints' Coulomb friction (fed forward or supplied by the feedback of
+  // an arm that tracks perfectly), computed outside the timing.
   tss::simulation::ControllerDynamics model(*s.model, s.controller);
+  const tss::scaling::CoulombFriction* friction = model.joint_friction();
   Eigen::VectorXd torque(s.dof());
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(s.dof());
   tss::path::JointReference commanded(s.dof());
@@ -57,6 +58,9 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
     s.path->evaluate(out.state.u, point);
     tss::path::apply_chain_rule(point, out.state, commanded);
     model.inverse_dynamics(commanded.q, commanded.dq, commanded.ddq, torque);
+    if (friction != nullptr) {
+      for (Eigen::Index i = 0; i < torque.size(); ++i) torque[i] += friction->at(i, commanded.dq[i]);
+    }
     if (++k == samples) {
       k = 0;
       tss = start();  // construction (tables, profile, feedback share) is start-up work

@@ -4,8 +4,8 @@
 // arm's torque limits). Every sample of every run is checked: every interval handed to the filter
 // valid, u never going back, and landing exactly on u_f when the run reaches it with 0.5 s to
 // spare. Asserted as measured (the targets are 1e-6, 1e-9 and none; docs/tss.md#random-paths):
-// kinematic excess 0.0034 of the limit, u ahead of u_d by 0.0245, 2 runs of 210 creeping onto u_f
-// (iiwa7). Torque excess and the jerk's sign changes are printed.
+// kinematic excess 0.0030 of the limit, u ahead of u_d by 0.0233, no run creeping onto u_f (2 of
+// 210 did before the disturbance's play). Torque excess and the jerk's sign changes are printed.
 
 #include <algorithm>
 #include <cmath>
@@ -128,7 +128,7 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
   EXPECT_LE(w.lead, 0.03);
   EXPECT_EQ(w.backward, 0);
   EXPECT_EQ(w.invalid, 0);
-  EXPECT_LE(w.creep, 2);
+  EXPECT_EQ(w.creep, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(ThreeArms, RandomPaths, ::testing::Values("planar2", "puma560", "iiwa7"));

@@ -142,7 +142,7 @@ INSTANTIATE_TEST_SUITE_P(BothArms, ScalingPair,
 
 // The profile method (scaling_options.method: profile) on the same pairs. Asserted: kinematic
 // limits on every sample within 2e-6 of the limit (4e-16 measured), u never goes back (beyond rounding), is never more than 1e-4 ahead of
-// u_d (3.6e-5 measured on puma560-torque), and does not creep: once within 1e-3 of u_f with 0.5 s
+// u_d (2.5e-5 measured on puma560-torque), and does not creep: once within 1e-3 of u_f with 0.5 s
 // of the run left, it ends exactly on u_f. Torque, the state outside the bounds handed to the
 // filter (2.11) and the jerk's sign changes are printed as measured
 // (docs/tss.md#what-holds-and-what-does-not).
