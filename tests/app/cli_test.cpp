@@ -13,7 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "io/trace.hpp"
+#include "support/filter_scenario_text.hpp"
 #include "support/shell.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -25,31 +27,12 @@ Result tss(const std::string& arguments) { return tss::test::shell(std::string(T
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("tss_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-  fs::path dir_;
+  fs::path write(const std::string& name, const std::string& text) { return temp_.write(name, text); }
+  tss::test::TempDir temp_;
+  const fs::path dir_ = temp_.path();
 };
 
-const std::string kValid = R"(kind: filter
-name: cli
-sample_time: 0.01
-duration: 2
-reference:
-  - {t: 0.0, r: 0}
-  - {t: 0.1, r: 1}
-bounds:
-  - {t: 0.0, dx: [-1, 1], ddx: [-2, 2], dddx: [-10, 10]}
-filters: [proposed, zm2002]
-)";
+const std::string kValid = tss::test::small_filter_scenario("cli");
 
 std::string replaced(const std::string& from, const std::string& to) {
   std::string text = kValid;

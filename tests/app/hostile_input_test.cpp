@@ -26,6 +26,7 @@
 
 #include "io/input_error.hpp"
 #include "io/trace.hpp"
+#include "support/filter_scenario_text.hpp"
 #include "support/shell.hpp"
 
 extern char** environ;
@@ -36,17 +37,7 @@ namespace fs = std::filesystem;
 
 constexpr int kTimeLimitSeconds = 20;
 
-const std::string kValid = R"(kind: filter
-name: hostile
-sample_time: 0.01
-duration: 2
-reference:
-  - {t: 0.0, r: 0}
-  - {t: 0.1, r: 1}
-bounds:
-  - {t: 0.0, dx: [-1, 1], ddx: [-2, 2], dddx: [-10, 10]}
-filters: [proposed, zm2002]
-)";
+const std::string kValid = tss::test::small_filter_scenario("hostile");
 
 std::string with(const std::string& from, const std::string& to, std::string text = kValid) {
   const auto at = text.find(from);

@@ -24,6 +24,7 @@
 #include "plots/manipulator_figures.hpp"
 #include "runner/run.hpp"
 #include "support/shell.hpp"
+#include "support/temp_dir.hpp"
 #include "scenario/yaml_map.hpp"
 
 namespace {
@@ -111,13 +112,6 @@ void expect_figure(const fs::path& path, std::uint32_t width, std::uint32_t heig
 
 class RunFiguresTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("tss_run_figures_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const fs::path& name, const std::string& text) {
     fs::create_directories((dir_ / name).parent_path());
     std::ofstream(dir_ / name) << text;
@@ -129,7 +123,8 @@ class RunFiguresTest : public ::testing::Test {
     std::sort(names.begin(), names.end());
     return names;
   }
-  fs::path dir_;
+  tss::test::TempDir temp_;
+  const fs::path dir_ = temp_.path();
 };
 
 const std::string kFilter = R"(kind: filter
