@@ -102,16 +102,25 @@ std::vector<ManipulatorFile> manipulator_files(const fs::path& dir) {
   return files;
 }
 
-// A ch.2 figure of the runs of files, labelled by whether they scale.
+// A ch.2 figure of the runs of files, labelled by whether they scale (and how, for the profile
+// method).
 void write_scaling_figure(const std::vector<ManipulatorFile>& files, const fs::path& out) {
   std::vector<ScenarioRun> runs;
   for (const ManipulatorFile& file : files) runs.push_back(run_scenario(*file.loaded));
   std::vector<plots::ScalingColumn> columns;
   for (std::size_t i = 0; i < files.size(); ++i) {
     const scenario::ManipulatorScenario& s = files[i].scenario();
-    columns.push_back({runs[i].trace, s, s.scaling ? "with scaling" : "without scaling"});
+    const bool profile = s.scaling_settings.method == scaling::ScalingMethod::profile;
+    columns.push_back({runs[i].trace, s, !s.scaling ? "without scaling" : profile ? "with scaling, profile method" : "with scaling"});
   }
   plots::write_scaling_figure(columns, out);
+}
+
+// The same file with its TSS's method set.
+ManipulatorFile with_method(const ManipulatorFile& file, scaling::ScalingMethod method) {
+  LoadedScenario loaded = *file.loaded;
+  std::get<scenario::ManipulatorScenario>(loaded.scenario).scaling_settings.method = method;
+  return {file.document, std::make_shared<const LoadedScenario>(std::move(loaded))};
 }
 
 std::string without_suffix(const std::string& name, const std::string& suffix) {
@@ -151,6 +160,12 @@ std::vector<FigureJob> plan(const fs::path& scenarios_dir) {
       jobs.push_back({name, name + ".png", [unscaled = files[a], scaled = files[b]](const fs::path& out) {
                         write_scaling_figure({unscaled, scaled}, out);
                       }});
+      // The same pair with the other TSS, the profile method, where the scenario does not pick it.
+      if (files[b].scenario().scaling_settings.method != scaling::ScalingMethod::profile) {
+        jobs.push_back({name + "-profile", name + "-profile.png",
+                        [unscaled = files[a], scaled = with_method(files[b], scaling::ScalingMethod::profile)](
+                            const fs::path& out) { write_scaling_figure({unscaled, scaled}, out); }});
+      }
       // The phase plane where the limits stay as they start (the oracle and the profile are
       // made for the limits at t = 0).
       if (files[b].scenario().limits.size() == 1) {

@@ -292,9 +292,10 @@ TEST_F(RunFiguresTest, PairsScenariosThatDifferOnlyInScaling) {
   longer.replace(longer.find("duration: 1.0"), 13, "duration: 0.8");
   write("manipulator/longer-scaled.yaml", longer);
   EXPECT_NE(known().find("(known: fig-2-arm-noscale, fig-2-longer-scaled)"), std::string::npos) << known();
-  // Its true partner: one comparison figure replaces the single ones.
+  // Its true partner: one comparison figure replaces the single ones, and one with the profile
+  // method (the scenario's TSS is the default, reactive one).
   write("manipulator/arm-scaled.yaml", manipulator("arm-scaled", "scaling: true\n"));
-  EXPECT_NE(known().find("(known: fig-2-arm)"), std::string::npos) << known();
+  EXPECT_NE(known().find("(known: fig-2-arm, fig-2-arm-profile)"), std::string::npos) << known();
 }
 
 TEST_F(RunFiguresTest, UnpairedManipulatorScenarioGetsItsOwnFigure) {
