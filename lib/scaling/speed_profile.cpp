@@ -10,6 +10,9 @@ namespace tss::scaling {
 
 namespace {
 
+constexpr double kPrecision = 1e-9;     // of the top of a node's admissible x
+constexpr double kWarmBracket = 0.01;   // share of an earlier value that brackets the new one
+
 // One joint's constraints at a node: lo <= k_acc u'' + m_acc x <= hi for the acceleration, and
 // lo <= a u'' + b x + d sqrt(x) + c <= hi for the torque.
 struct JointRow {
@@ -73,8 +76,22 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
     } else if (!feasible(0)) {
       ++infeasible_nodes_;
     } else {
+      // Bisection between a feasible lo and an infeasible hi. The value an earlier call left at
+      // this node (a profile made again after the disturbance moved a little) brackets the top
+      // within kWarmBracket of it; where it does not, the whole range is searched.
       double lo = 0, hi = x_top;
-      while (hi - lo > 1e-12 * hi) {
+      const double before = xbar_[static_cast<std::size_t>(i)];
+      if (before > 0 && before < x_top) {
+        const double near = kWarmBracket * before;
+        if (feasible(before)) {
+          lo = before;
+          if (before + near < x_top && !feasible(before + near)) hi = before + near;
+        } else {
+          hi = before;
+          if (feasible(before - near)) lo = before - near;
+        }
+      }
+      while (hi - lo > kPrecision * hi) {
         const double mid = 0.5 * (lo + hi);
         (feasible(mid) ? lo : hi) = mid;
       }

@@ -10,7 +10,7 @@
 //   joint velocity      f'^2 x <= (velocity limit)^2, and |u'| <= max_speed, |u''| <= max_acceleration.
 // Backward from x_N = 0: xbar_i is the largest x for which some admissible u'' at node i
 // leads into [0, xbar_{i+1}] (the set of admissible x at a node is an interval from 0; its top
-// is found by bisection to 1e-12 relative). Any u' <= sqrt(xbar(u)) can be braked to rest at
+// is found by bisection to 1e-9 relative, started from the value an earlier call left there). Any u' <= sqrt(xbar(u)) can be braked to rest at
 // u_f at the acceleration level. The acceleration and torque limits are narrowed by `margin`
 // (a fraction of each limit's magnitude): the jerk-limited filter needs room to swing u''
 // onto a braking value, and the constraints are met at the nodes only.
