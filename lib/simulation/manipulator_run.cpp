@@ -80,7 +80,6 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   const auto& torque_max = loop.controller().torque_max();
   std::vector<double> row(columns.size());
   const double u_final = scenario.path->length();
-  const double end_tolerance = 1e-4 * (1 + u_final);
   summary.motion_time = std::numeric_limits<double>::quiet_NaN();
   sink.begin(columns, static_cast<std::size_t>(samples));
   double step_total = 0, control_total = 0;
@@ -116,7 +115,7 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
     }
     for (long i = 0; i < n; ++i) row[c++] = s.reference.dddq[i];
     row[c++] = static_cast<double>(s.parameter.status);
-    if (std::isnan(summary.motion_time) && p.u >= u_final - end_tolerance) summary.motion_time = s.t;
+    if (std::isnan(summary.motion_time) && at_path_end(p.u, u_final)) summary.motion_time = s.t;
     for (std::size_t flag = 0; flag < summary.status_samples.size(); ++flag) {
       if ((s.parameter.status >> flag) & 1u) ++summary.status_samples[flag];
     }

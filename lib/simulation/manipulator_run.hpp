@@ -56,6 +56,9 @@ struct ManipulatorRunResult {
 
 std::vector<std::string> manipulator_trace_columns(long joints);
 
+// Whether u has reached the end of the path, u_f, as motion_time counts it (to 1e-4 of 1 + u_f).
+inline bool at_path_end(double u, double u_final) { return u >= u_final - 1e-4 * (1 + u_final); }
+
 // Runs the scenario with u = u_d (scaling: false).
 ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenario);
 // Runs it with u from the given source (for example the TSS).

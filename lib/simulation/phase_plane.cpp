@@ -16,43 +16,36 @@ namespace {
 
 constexpr std::size_t kOracleIntervals = 2000;
 
-// Where u first reaches u_f (to 1e-4 of it, as motion_time in summary.json), less `start`.
-void set_time(PhaseCurve& c, double u_final, const std::vector<double>& t, double start) {
-  for (std::size_t k = 0; k < c.u.size(); ++k) {
-    if (c.u[k] >= u_final - 1e-4 * (1 + u_final)) {
-      c.time = t[k] - start;
-      return;
-    }
-  }
-}
-
 // The motion starts at the last sample before u_d first moves.
 double motion_start(const path::TimeLaw& law, double sample_time) {
+  const auto at = [&](long k) { return static_cast<double>(k) * sample_time; };
   long k = 0;
-  while (static_cast<double>(k + 1) * sample_time <= law.end_time() && !(law.sample(static_cast<double>(k + 1) * sample_time).du > 0)) ++k;
-  return static_cast<double>(k) * sample_time;
+  while (at(k + 1) <= law.end_time() && !(law.sample(at(k + 1)).du > 0)) ++k;
+  return at(k);
 }
 
-// A time law sampled every period until it ends.
+// A time law sampled every period until it ends; its time from motion_start to u_f as
+// motion_time counts it.
 PhaseCurve law_curve(std::string name, const path::TimeLaw& law, double sample_time, double u_final) {
   PhaseCurve c{std::move(name), {}, {}, {}};
-  std::vector<double> t;
+  const double start = motion_start(law, sample_time);
   for (long k = 0; static_cast<double>(k) * sample_time <= law.end_time() + sample_time; ++k) {
-    const path::ParameterState p = law.sample(static_cast<double>(k) * sample_time);
-    t.push_back(static_cast<double>(k) * sample_time);
+    const double t = static_cast<double>(k) * sample_time;
+    const path::ParameterState p = law.sample(t);
     c.u.push_back(p.u);
     c.du.push_back(p.du);
+    if (!c.time && at_path_end(p.u, u_final)) c.time = t - start;
   }
-  set_time(c, u_final, t, motion_start(law, sample_time));
   return c;
 }
 
 PhaseCurve run_curve(std::string name, scenario::ManipulatorScenario s, scaling::ScalingMethod method,
                      double start) {
   s.scaling_settings.method = method;
-  const io::Trace trace = run_manipulator(s, make_trajectory_scaling(s)).trace;
+  const ManipulatorRunResult run = run_manipulator(s, make_trajectory_scaling(s));
+  const io::Trace& trace = run.trace;
   PhaseCurve c{std::move(name), trace.column(trace.column_index("u")), trace.column(trace.column_index("du")), {}};
-  set_time(c, s.path->length(), trace.column(0), start);
+  if (!std::isnan(run.summary.motion_time)) c.time = run.summary.motion_time - start;
   return c;
 }
 
