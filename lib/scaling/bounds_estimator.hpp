@@ -71,6 +71,11 @@ enum class BoundsStatus : unsigned {
   acceleration_infeasible = 1u << 1,  // (b) was applied to S
   jerk_infeasible = 1u << 2,          // (b) was applied to U
   recovering = 1u << 3,               // set by the TSS: a limit change left the motion outside its bounds
+  // Set by the TSS: the state is outside its intervals, but inside them with the torque
+  // disturbance the step to it assumed, measured a period before or planned with: the
+  // disturbance moved them past the state.
+  // Kept until the state is inside again.
+  disturbed = 1u << 4,
 };
 
 constexpr BoundsStatus operator|(BoundsStatus x, BoundsStatus y) {

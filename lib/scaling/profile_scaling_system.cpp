@@ -15,6 +15,25 @@ bool inside(const filter::State& s, const filter::Bounds& b) {
   return s.dx >= b.dx_min && s.dx <= b.dx_max && s.ddx >= b.ddx_min && s.ddx <= b.ddx_max;
 }
 
+// Where a bound of the anticipation should be for the state to land on its own bound there:
+// the bound there is a function g of the landing value; aim() returns the secant's root of
+// g(b) = b through the last two (landing, bound there) pairs, or the bound there when there is
+// one pair only or the slope is too steep for a secant (|g'| >= 1/2).
+struct Landing {
+  double landed = std::numeric_limits<double>::quiet_NaN(), there = std::numeric_limits<double>::quiet_NaN();
+  double aim(double now_landed, double now_there) {
+    double target = now_there;
+    const double step = now_landed - landed;
+    if (step != 0 && std::isfinite(step)) {
+      const double slope = (now_there - there) / step;
+      if (std::abs(slope) < 0.5) target = now_landed + (now_there - now_landed) / (1 - slope);
+    }
+    landed = now_landed;
+    there = now_there;
+    return target;
+  }
+};
+
 }  // namespace
 
 ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> path, DynamicsModel& dynamics,
@@ -38,23 +57,27 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   torque_.resize(n);
   disturbance_.setZero(n);
   held_disturbance_.setZero(n);
+  surprise_.setZero(n);
+  anticipated_held_back_ = reserve_.torque;
+  surprise_decay_ = std::exp(-sample_time / kSurpriseTime);
   adopt_limits(limits_.at(0.0));
 }
 
-void ProfileScalingSystem::narrow_torque_limits() {
+void ProfileScalingSystem::narrow_torque_limits(const Eigen::VectorXd& disturbance, const Eigen::VectorXd& held_back,
+                                                JointLimits& narrowed) const {
   // The reserve and the measured disturbance narrow the torque range, never past its middle.
   const JointLimits& limits = *limits_in_force_;
   for (Eigen::Index i = 0; i < limits.torque_min.size(); ++i) {
-    const double mid = 0.5 * (limits.torque_min[i] + limits.torque_max[i]) - held_disturbance_[i];
-    effective_.torque_min[i] = std::min(mid, limits.torque_min[i] + reserve_.torque[i] - held_disturbance_[i]);
-    effective_.torque_max[i] = std::max(mid, limits.torque_max[i] - reserve_.torque[i] - held_disturbance_[i]);
+    const double mid = 0.5 * (limits.torque_min[i] + limits.torque_max[i]) - disturbance[i];
+    narrowed.torque_min[i] = std::min(mid, limits.torque_min[i] + held_back[i] - disturbance[i]);
+    narrowed.torque_max[i] = std::max(mid, limits.torque_max[i] - held_back[i] - disturbance[i]);
   }
 }
 
 void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
   limits_in_force_ = &limits;
   effective_ = limits;
-  narrow_torque_limits();
+  narrow_torque_limits(held_disturbance_, reserve_.torque, effective_);
   for (Eigen::Index i = 0; i < limits.torque_min.size(); ++i) {
     const double rate = std::min(-limits.torque_rate_min[i], limits.torque_rate_max[i]);
     const double rate_reserve = std::min(reserve_.torque_rate[i], 0.9 * rate);
@@ -67,6 +90,10 @@ void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
 void ProfileScalingSystem::plan() {
   planned_disturbance_ = held_disturbance_;
   planned_ = effective_;
+  anticipated_ = effective_;
+  last_anticipated_ = effective_;
+  last_effective_ = effective_;
+  next_disturbance_ = held_disturbance_;
   // u never goes back, so the nodes behind the current one are not read again: the pass stops
   // there (a re-made profile costs the rest of the path, not all of it).
   const int first = std::max(0, static_cast<int>(std::floor(filter_.state().x / table_.spacing())) - 1);
@@ -217,12 +244,20 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   return {now.x + stop.offset, target_speed_, ddr};
 }
 
+BoundsEstimate ProfileScalingSystem::bounds_at(const filter::State& state, const JointLimits& limits,
+                                               BoundsEstimator::SpeedCap cap) {
+  BoundsEstimate estimate =
+      intervals_at(std::clamp(state.x, 0.0, path_->length()), std::max(state.dx, 0.0), state.ddx, limits, cap);
+  estimate.bounds.dx_max = estimate.velocity_bound;  // the high-speed cap is in the profile
+  return estimate;
+}
+
 filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   const double u = std::clamp(now.x, 0.0, path_->length()), du = std::max(now.dx, 0.0), ddu = now.ddx;
-  const BoundsEstimate estimate = intervals_at(u, du, ddu, effective_, BoundsEstimator::SpeedCap::compute);
+  const BoundsEstimate estimate = bounds_at(now, effective_, BoundsEstimator::SpeedCap::compute);
+  at_state_ = estimate.bounds;
   status_ = estimate.status;
   filter::Bounds bounds = estimate.bounds;
-  bounds.dx_max = estimate.velocity_bound;  // the high-speed cap is in the profile
   if (ddu > 0) {
     // S+ shrinks as the speed grows, and u'' can only come down at the jerk bound: take S+
     // also at the point and speed where u'' would be back at zero, so it is not overshot.
@@ -276,10 +311,22 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
       disturbance_[i] += alpha * (input.previous_torque[i] - model - disturbance_[i]);
       // The limits move with it only where it leaves the play of +- the reserve: the noise's
       // feedback, which the reserve covers, then does not move the bounds the filter rides.
+      const double held_before = held_disturbance_[i];
       held_disturbance_[i] = std::clamp(held_disturbance_[i], disturbance_[i] - reserve_.torque[i],
                                         disturbance_[i] + reserve_.torque[i]);
+      // Where it will be held a period on if it keeps moving as over the last one, give or take
+      // the largest recent miss of that prediction (decaying over kSurpriseTime).
+      const double miss = std::abs(held_disturbance_[i] - next_disturbance_[i]);
+      surprise_[i] = std::max(miss, surprise_[i] * surprise_decay_);
+      next_disturbance_[i] = 2 * held_disturbance_[i] - held_before;
     }
-    narrow_torque_limits();
+    std::swap(last_effective_, effective_);
+    effective_ = last_effective_;
+    narrow_torque_limits(held_disturbance_, reserve_.torque, effective_);
+    std::swap(last_anticipated_, anticipated_);
+    anticipated_ = effective_;
+    anticipated_held_back_ = reserve_.torque + surprise_;
+    narrow_torque_limits(next_disturbance_, anticipated_held_back_, anticipated_);
     // The profile assumed the disturbance of when it was made, for the rest of the path: made
     // again once it has moved by kReplanShare of a torque limit.
     // At most once per kReplanInterval, which bounds its cost on average.
@@ -297,31 +344,23 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   last_state_ = now;
   filter::Bounds bounds = bounds_now(now);
   const BoundsStatus status = status_;
-  recovering_ = recovering_ && !inside(now, bounds);
+  recovering_ = recovering_ && !inside(now, at_state_);
+  // Outside its intervals, but inside them with the disturbance the last period's anticipation
+  // assumed, the one measured up to then or the one the profile was made with: what was measured
+  // since moved them past the state (a joint held by stiction, say). A declared recovery too,
+  // until the state is inside again.
+  disturbed_ = !recovering_ && !inside(now, at_state_) &&
+               (disturbed_ || inside(now, bounds_at(now, last_anticipated_, kBoundsOnly).bounds) ||
+                inside(now, bounds_at(now, last_effective_, kBoundsOnly).bounds) ||
+                inside(now, bounds_at(now, planned_, kBoundsOnly).bounds));
   const filter::Reference desired{input.desired.u, input.desired.du, input.desired.ddu};
 
-  // Step 2: anticipation. Narrowing never passes the current state (so a state inside stays
-  // inside), and never widens a bound (a state already outside is brought back).
-  for (int attempt = 0; attempt < 2 && !recovering_; ++attempt) {
-    filter::JerkFilter trial = filter_;
-    trial.step(desired, bounds);
-    const filter::State& then = trial.state();
-    const BoundsEstimate next_estimate = intervals_at(std::clamp(then.x, 0.0, path_->length()),
-                                                      std::max(then.dx, 0.0), then.ddx, effective_, kBoundsOnly);
-    filter::Bounds there = next_estimate.bounds;
-    there.dx_max = next_estimate.velocity_bound;  // as in bounds_now: the cap is in the profile
-    if (inside(then, there)) break;
-    bounds.dx_max = std::min(bounds.dx_max, std::max(now.dx, there.dx_max));
-    bounds.ddx_max = std::min(bounds.ddx_max, std::max(now.ddx, there.ddx_max));
-    bounds.ddx_min = std::max(bounds.ddx_min, std::min(now.ddx, there.ddx_min));
-  }
-  // Step 3: the filter follows whichever of u_d, the speed reference and rest at u_f asks for the
-  // smallest jerk (the last keeps it from running past the end of the path).
-  const filter::Reference candidates[] = {desired, speed_reference(now, bounds), {path_->length(), 0.0, 0.0}};
   // Toward u_d, S- as it will be where a brake onto u_d ends: S- tightens as the speed falls
   // (the joints' f'' u'^2 share of their acceleration), and a brake planned with the S- of now
-  // runs past u_d. Never past the current u'', so a brake under way goes on.
-  filter::Bounds toward_desired = bounds;
+  // runs past u_d. Toward rest at u_f, kRestShare of S- at rest there: the landing on u_f then
+  // keeps room for the anticipation's narrowing on its last samples. Never past the current u'',
+  // so a brake under way goes on.
+  double desired_ddu_min = bounds.ddx_min;
   const double du = std::max(now.dx, 0.0);
   const double brake_time = (du - input.desired.du) / -bounds.ddx_min;
   if (brake_time > 0) {
@@ -329,24 +368,63 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     const double distance = (du * du - end_speed * end_speed) / (-2 * bounds.ddx_min);
     const BoundsEstimate end = intervals_at(std::clamp(now.x + distance, 0.0, path_->length()), end_speed, 0.0,
                                             effective_, kBoundsOnly);
-    toward_desired.ddx_min = std::max(bounds.ddx_min, std::min(now.ddx, end.bounds.ddx_min));
+    desired_ddu_min = std::min(now.ddx, end.bounds.ddx_min);
   }
-  const filter::Bounds* candidate_bounds[] = {&toward_desired, &bounds, &bounds};
-  std::size_t chosen = 0;
-  double smallest = std::numeric_limits<double>::infinity();
-  for (std::size_t c = 0; c < 3; ++c) {
-    filter::JerkFilter trial = filter_;
-    const double jerk = trial.step(candidates[c], *candidate_bounds[c]).jerk;
-    if (jerk < smallest) {
-      smallest = jerk;
-      chosen = c;
+  const double rest_ddu_min = std::min(
+      now.ddx, kRestShare * intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly).bounds.ddx_min);
+  // Step 2: the filter follows whichever of u_d, the speed reference and rest at u_f asks for the
+  // smallest jerk (the last keeps it from running past the end of the path), tried on copies.
+  // Step 3: anticipation. If the state that step leads to lies outside the intervals of that
+  // state (bounds_at, with the disturbance as it will be then), R+ and S are narrowed to them and
+  // step 2 is made again, at most kAnticipationSteps times. The filter keeps its bounds at the
+  // sample it steps to, so a narrowing past the current state is a landing on it there (with the
+  // jerk that needs, within U); narrowing never widens a bound.
+  filter::JerkFilter chosen_filter = filter_;
+  filter::Bounds chosen_bounds = bounds;
+  filter::Sample sample;
+  Landing speed_landing, upper_landing, lower_landing;
+  for (int attempt = 0;; ++attempt) {
+    filter::Bounds toward_desired = bounds, toward_rest = bounds;
+    toward_desired.ddx_min = std::max(bounds.ddx_min, desired_ddu_min);
+    toward_rest.ddx_min = std::max(bounds.ddx_min, rest_ddu_min);
+    const filter::Reference candidates[] = {desired, speed_reference(now, bounds), {path_->length(), 0.0, 0.0}};
+    const filter::Bounds* candidate_bounds[] = {&toward_desired, &bounds, &toward_rest};
+    double smallest = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < 3; ++c) {
+      filter::JerkFilter trial = filter_;
+      const filter::Sample s = trial.step(candidates[c], *candidate_bounds[c]);
+      if (s.jerk < smallest) {
+        smallest = s.jerk;
+        sample = s;
+        chosen_filter = trial;
+        chosen_bounds = *candidate_bounds[c];
+      }
+    }
+    if (recovering_ || attempt == kAnticipationSteps) break;
+    const filter::State& then = chosen_filter.state();
+    const filter::Bounds there = bounds_at(then, anticipated_, kBoundsOnly).bounds;
+    if (inside(then, there)) break;
+    // Each narrowing aims at the landing whose own intervals hold it (a fixed point: the bound
+    // there moves with where the state lands), solved by secants through the attempts so far.
+    const auto margin = [](double bound) { return kAnticipationMargin * std::max(1.0, std::abs(bound)); };
+    if (then.dx > there.dx_max) {
+      bounds.dx_max = std::min(bounds.dx_max, speed_landing.aim(then.dx, there.dx_max) - margin(there.dx_max));
+    }
+    if (then.ddx > there.ddx_max) {
+      bounds.ddx_max = std::min(bounds.ddx_max, upper_landing.aim(then.ddx, there.ddx_max) - margin(there.ddx_max));
+    }
+    if (then.ddx < there.ddx_min) {
+      bounds.ddx_min = std::max(bounds.ddx_min, lower_landing.aim(then.ddx, there.ddx_min) + margin(there.ddx_min));
     }
   }
-  bounds = *candidate_bounds[chosen];
-  const filter::Sample sample = filter_.step(candidates[chosen], bounds);
+  filter_ = chosen_filter;
+  bounds = chosen_bounds;
   unsigned flags = static_cast<unsigned>(status);
   if (recovering_) flags |= static_cast<unsigned>(BoundsStatus::recovering);
-  return {{sample.state.x, sample.state.dx, sample.state.ddx, sample.jerk}, parameter_bounds(bounds), flags};
+  if (disturbed_) flags |= static_cast<unsigned>(BoundsStatus::disturbed);
+  // Reported: the intervals at the state of this sample, which (2.11) is about; the filter was
+  // handed narrower ones, for the sample it steps to.
+  return {{sample.state.x, sample.state.dx, sample.state.ddx, sample.jerk}, parameter_bounds(at_state_), flags};
 }
 
 }  // namespace tss::scaling

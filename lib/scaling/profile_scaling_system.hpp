@@ -78,8 +78,10 @@ class ProfileScalingSystem final : public path::ParameterSource {
   void adopt_limits(const JointLimits& limits);
   // The speed profile and the target speeds for effective_ (and the disturbance in it now).
   void plan();
-  // effective_'s torque range: the limits in force less the reserve and the disturbance.
-  void narrow_torque_limits();
+  // narrowed's torque range: the limits in force less held_back on each side, shifted by the
+  // given disturbance.
+  void narrow_torque_limits(const Eigen::VectorXd& disturbance, const Eigen::VectorXd& held_back,
+                            JointLimits& narrowed) const;
   // The table's torque at a state in the estimator's form, into point_ and torque_.
   void torque_at(double u, double du, double ddu);
   // Step 1 at a state: the estimator's intervals with the torque of the table, for the given
@@ -89,7 +91,11 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr BoundsEstimator::SpeedCap kBoundsOnly = BoundsEstimator::SpeedCap::skip;
   // The estimator's high-speed cap alone at (u, u') [u/s].
   double speed_cap_at(double u, double du, const JointLimits& limits);
-  // Step 1 at the filter's current state (and the target speed there).
+  // The intervals of u', u'', u''' at a state, which (2.11) asks it to lie in: intervals_at with
+  // R+ the velocity bound (the high-speed cap is in the profile).
+  BoundsEstimate bounds_at(const filter::State& state, const JointLimits& limits, BoundsEstimator::SpeedCap cap);
+  // Step 1 at the filter's current state: bounds_at (kept in at_state_), with S+ also where u''
+  // would be back at zero; and the target speed there.
   filter::Bounds bounds_now(const filter::State& now);
   // The largest speed from which a jerk-limited brake with `share` of the given S-, U- stays
   // under the profile.
@@ -114,11 +120,15 @@ class ProfileScalingSystem final : public path::ParameterSource {
   const JointLimits* limits_in_force_ = nullptr;
   JointLimits effective_;  // limits in force less the reserve
   JointLimits planned_;    // effective_ when the profile was made
+  JointLimits anticipated_;  // effective_ as it will be a period on, with next_disturbance_
+  JointLimits last_anticipated_;  // anticipated_ of the period before
+  JointLimits last_effective_;     // effective_ of the period before
   path::PathPoint point_;
   PathTorque path_torque_;
   TorqueAlongPath torque_;
   BoundsStatus status_ = BoundsStatus::ok;  // of the last period, reported in next()
   bool recovering_ = false;
+  bool disturbed_ = false;  // BoundsStatus::disturbed, until the state is inside again
   double target_speed_ = 0;    // of the speed reference [u/s]
   double target_ddu_now_ = 0;  // its acceleration along the path at the current u [u/s^2]
   // The speed reference's target on the nodes, u'^2 [u^2/s^2]; kNotMade until made.
@@ -127,6 +137,14 @@ class ProfileScalingSystem final : public path::ParameterSource {
   std::vector<double> ceiling_;  // the profile's speed ceiling on the nodes [u/s]
   // Share of the current S-, U- that the brake in the target speed assumes.
   static constexpr double kBrakeShare = 0.8;
+  // Share of S- at rest at u_f that the stop at u_f is planned with.
+  static constexpr double kRestShare = 0.98;
+  // Times step 2 is made again with narrowed bounds (step 3).
+  static constexpr int kAnticipationSteps = 4;
+  // Narrowed this share of a bound (at least 1) inside it, for what the anticipation does not
+  // predict exactly: the next state's own move with the narrowed jerk, the disturbance's curvature.
+  static constexpr double kAnticipationMargin = 1e-9;
+  filter::Bounds at_state_;  // bounds_at the current state, reported with the sample
   // The speed reference's band: this share of the target speed, ten times it of S's half-width.
   static constexpr double kBand = 0.002;
   // Points ahead at which the high-speed cap with the measured disturbance is checked.
@@ -138,6 +156,13 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // (moved only by what the reserve does not cover) [N m].
   Eigen::VectorXd held_disturbance_;
   Eigen::VectorXd planned_disturbance_;  // held_disturbance_ when the profile was made
+  // held_disturbance_ a period on, if it moves as over the last period [N m].
+  Eigen::VectorXd next_disturbance_;
+  // The largest recent miss of that prediction, decaying with time constant kSurpriseTime [N m],
+  // and what anticipated_ holds back: the reserve and it.
+  Eigen::VectorXd surprise_, anticipated_held_back_;
+  static constexpr double kSurpriseTime = 0.05;  // [s]
+  double surprise_decay_ = 0;
   static constexpr double kReplanShare = 0.02;
   static constexpr double kReplanInterval = 0.05;  // [s]
   double last_plan_time_ = 0;  // [s]

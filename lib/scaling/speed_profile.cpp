@@ -40,7 +40,7 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
   xbar_.back() = 0;
   infeasible_nodes_ = 0;
   std::vector<JointRow> rows(static_cast<std::size_t>(n));
-  path::PathPoint p(n);
+  path::PathPoint p(n), between(n);
   PathTorque t(n);
   const CoulombFriction* friction_model = table.friction();
 
@@ -54,8 +54,18 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
       r = {p.df[j], p.ddf[j], 0, 0, t.a[j], t.b[j], t.d[j], t.c[j], 0, 0};
       narrow(limits.acceleration_min[j], limits.acceleration_max[j], options.margin, r.acc_lo, r.acc_hi);
       narrow(limits.torque_min[j], limits.torque_max[j], options.margin, r.tau_lo, r.tau_hi);
-      const double v = p.df[j] > 0 ? limits.velocity_max[j] : limits.velocity_min[j];
-      if (p.df[j] != 0) x_top = std::min(x_top, (v / p.df[j]) * (v / p.df[j]));
+    }
+    // The joint velocity limits at the node and half-way to each neighbour: x is interpolated
+    // linearly between nodes, and a joint's f' peaking between two of them would leave the
+    // interpolation above its limit there.
+    for (int side = -1; side <= 1; ++side) {
+      if (side != 0) path.evaluate(std::clamp(table.node(i) + side * h / 2, 0.0, path.length()), between);
+      const path::PathPoint& at = side == 0 ? p : between;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double df = at.df[j];
+        const double v = df > 0 ? limits.velocity_max[j] : limits.velocity_min[j];
+        if (df != 0) x_top = std::min(x_top, (v / df) * (v / df));
+      }
     }
     const double next = xbar_[static_cast<std::size_t>(i) + 1];
     const auto feasible = [&](double x) {

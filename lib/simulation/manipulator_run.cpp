@@ -175,6 +175,7 @@ std::string manipulator_summary_json(const ManipulatorSummary& summary) {
   json.value("acceleration_infeasible", summary.status_samples[1]);
   json.value("jerk_infeasible", summary.status_samples[2]);
   json.value("recovering", summary.status_samples[3]);
+  json.value("disturbed", summary.status_samples[4]);
   json.end_object();
   write_vector(json, "max_tracking_error", summary.max_tracking_error);
   json.begin_array("saturated_samples");

@@ -38,7 +38,7 @@ struct ManipulatorSummary {
   std::vector<long> saturated_samples;      // per joint, samples with tau at an actuator limit
   // Samples in which the TSS reported each flag, in bit order of scaling::BoundsStatus:
   // velocity_capped, acceleration_infeasible, jerk_infeasible, recovering (all 0 without scaling).
-  std::array<long, 4> status_samples{};
+  std::array<long, 5> status_samples{};
   // First sample time at which u is at the end of the path, within 1e-4 (1 + u_f) of u_f (the
   // reactive TSS creeps over the last 1e-4, docs/contracts.md#manipulator-summary); NaN when the
   // run ends before (written as null).

@@ -1,11 +1,11 @@
-// The profile TSS on paths it was not tuned for (docs/tss.md#what-holds-and-what-does-not): on each
-// of the three arms, seeded splines through four random waypoints in the middle half of every
-// joint's range, with a quintic time law of random travel time (0.4-2 s, mostly too fast for the
-// arm's torque limits). Every sample of every run is checked: every interval handed to the filter
-// valid, u never going back, and landing exactly on u_f when the run reaches it with 0.5 s to
-// spare. Asserted as measured (the targets are 1e-6, 1e-9 and none; docs/tss.md#random-paths):
-// kinematic excess 0.0030 of the limit, u ahead of u_d by 0.0233, no run creeping onto u_f (2 of
-// 210 did before the disturbance's play). Torque excess and the jerk's sign changes are printed.
+// The profile TSS on paths it was not tuned for (docs/tss.md#random-paths): on each of the three
+// arms, seeded splines through four random waypoints in the middle half of every joint's range,
+// with a quintic time law of random travel time (0.4-2 s, mostly too fast for the arm's torque
+// limits). Every sample of every run is checked: every interval reported valid, u never going
+// back, landing exactly on u_f when the run reaches it with 0.5 s to spare, and kinematic limits
+// within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured). Asserted as measured: u
+// ahead of u_d by at most 0.03 (0.0241), samples outside the reported bounds (2.11) that the TSS
+// did not declare (kUndeclaredSamples). Torque excess and the jerk's sign changes are printed.
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "containment.hpp"
 #include "path/spline_path.hpp"
 #include "path/time_law.hpp"
 #include "scenario/manipulator_scenario.hpp"
@@ -27,11 +28,19 @@ namespace tss::scaling {
 namespace {
 
 constexpr int kCasesPerArm = 70;
+// Samples outside the reported bounds that the TSS did not declare, over an arm's 70 runs: where
+// a joint's torque range closes faster than u'' can follow at the jerk bound (measured: planar2
+// 0, PUMA 560 24 in 5 runs, iiwa 7 6 in 5 runs; the target is 0).
+constexpr long kUndeclaredSamples = 30;
 
 struct Worst {
   double kinematic = 0, torque = 0, lead = 0;
   long backward = 0, invalid = 0, creep = 0, finished = 0;
+  long outside = 0, undeclared = 0;  // samples outside the reported bounds (2.11); not declared
   std::vector<double> torques, flips;
+  std::string creeping;  // which cases crept: index, when near u_f, u_f - u at the end
+  std::string kinematic_where;
+  std::string undeclared_where;  // the cases with undeclared samples outside: how many, from when  // the case, column and time of the largest kinematic excess
 };
 
 void check_run(const scenario::ManipulatorScenario& s, const io::Trace& t, Worst& w) {
@@ -50,9 +59,17 @@ void check_run(const scenario::ManipulatorScenario& s, const io::Trace& t, Worst
         const double v = t.at(k, col(column + joint));
         return std::max(v - upper, lower - v) / std::max(std::abs(lower), std::abs(upper));
       };
-      w.kinematic = std::max({w.kinematic, excess("dq_des", limits.velocity_min[i], limits.velocity_max[i]),
-                              excess("ddq_des", limits.acceleration_min[i], limits.acceleration_max[i]),
-                              excess("dddq_des", limits.jerk_min[i], limits.jerk_max[i])});
+      const std::pair<const char*, double> kinematic[] = {
+          {"dq_des", excess("dq_des", limits.velocity_min[i], limits.velocity_max[i])},
+          {"ddq_des", excess("ddq_des", limits.acceleration_min[i], limits.acceleration_max[i])},
+          {"dddq_des", excess("dddq_des", limits.jerk_min[i], limits.jerk_max[i])}};
+      for (const auto& [column, value] : kinematic) {
+        if (value > w.kinematic) {
+          w.kinematic = value;
+          w.kinematic_where = "case " + std::to_string(w.torques.size()) + ", " + column + joint + " at t = " +
+                              std::to_string(t.at(k, 0));
+        }
+      }
       torque = std::max({torque, excess("tau", limits.torque_min[i], limits.torque_max[i]),
                          excess("dtau", limits.torque_rate_min[i], limits.torque_rate_max[i])});
     }
@@ -71,11 +88,22 @@ void check_run(const scenario::ManipulatorScenario& s, const io::Trace& t, Worst
   const double end_gap = std::abs(s.path->length() - t.at(t.row_count() - 1, u));
   for (std::size_t k = 0; k < t.row_count(); ++k) {
     if (t.at(k, u) >= (1 - 1e-3) * s.path->length()) {
-      if (t.at(k, 0) + 0.5 <= s.header.duration && end_gap > 1e-9 * s.path->length()) ++w.creep;
+      if (t.at(k, 0) + 0.5 <= s.header.duration && end_gap > 1e-9 * s.path->length()) {
+        ++w.creep;
+        w.creeping += " case " + std::to_string(w.torques.size()) + " (near u_f at t = " + std::to_string(t.at(k, 0)) +
+                      ", u_f - u at the end " + std::to_string(end_gap) + ")";
+      }
       break;
     }
   }
   if (end_gap <= 1e-9 * s.path->length()) ++w.finished;
+  const test::Containment inside = test::containment(t);
+  w.outside += inside.outside;
+  w.undeclared += inside.undeclared;
+  if (inside.undeclared > 0) {
+    w.undeclared_where += " case " + std::to_string(w.torques.size()) + " (" + std::to_string(inside.undeclared) +
+                          " from t = " + std::to_string(inside.first_undeclared_t) + ")";
+  }
   w.torque = std::max(w.torque, torque);
   w.torques.push_back(torque);
   w.flips.push_back(static_cast<double>(flips) / std::max(1e-9, static_cast<double>(moving) * s.header.sample_time));
@@ -119,16 +147,17 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
     const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
     check_run(s, run.trace, w);
   }
-  std::printf("%s, %d random splines, profile method: kinematic excess at most %.3g; u ahead of u_d at most "
-              "%.3g; backward steps %ld; invalid intervals %ld; finished %ld, creeping %ld; torque or torque-rate "
+  std::printf("%s, %d random splines, profile method: kinematic excess at most %.3g (%s); u ahead of u_d at most "
+              "%.3g; backward steps %ld; invalid intervals %ld; outside the reported bounds %ld samples, %ld of them undeclared; finished %ld, creeping %ld; torque or torque-rate "
               "excess median %.3g, max %.3g; jerk sign changes per second median %.1f, max %.1f\n",
-              GetParam().c_str(), kCasesPerArm, w.kinematic, w.lead, w.backward, w.invalid, w.finished, w.creep,
+              GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.creep,
               median(w.torques), w.torque, median(w.flips), *std::max_element(w.flips.begin(), w.flips.end()));
-  EXPECT_LE(w.kinematic, 0.005);
+  EXPECT_LE(w.kinematic, 1e-6) << w.kinematic_where;
   EXPECT_LE(w.lead, 0.03);
   EXPECT_EQ(w.backward, 0);
   EXPECT_EQ(w.invalid, 0);
-  EXPECT_EQ(w.creep, 0);
+  EXPECT_EQ(w.creep, 0) << w.creeping;
+  EXPECT_LE(w.undeclared, kUndeclaredSamples) << w.undeclared_where;
 }
 
 INSTANTIATE_TEST_SUITE_P(ThreeArms, RandomPaths, ::testing::Values("planar2", "puma560", "iiwa7"));

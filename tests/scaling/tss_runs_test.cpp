@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "containment.hpp"
 #include "path/path.hpp"
 #include "runner/check.hpp"
 #include "scenario/manipulator_scenario.hpp"
@@ -141,10 +142,12 @@ INSTANTIATE_TEST_SUITE_P(BothArms, ScalingPair,
                                            "puma560-limit-change", "puma560-cyclic", "puma560-recovery"));
 
 // The profile method (scaling_options.method: profile) on the same pairs. Asserted: kinematic
-// limits on every sample within 2e-6 of the limit (4e-16 measured), u never goes back (beyond rounding), is never more than 1e-4 ahead of
-// u_d (2.5e-5 measured on puma560-torque), and does not creep: once within 1e-3 of u_f with 0.5 s
-// of the run left, it ends exactly on u_f. Torque, the state outside the bounds handed to the
-// filter (2.11) and the jerk's sign changes are printed as measured
+// limits on every sample within 2e-6 of the limit (4e-16 measured), u never goes back (beyond
+// rounding), is never more than 1e-4 ahead of u_d (2.3e-5 measured on puma560-torque), does not
+// creep: once within 1e-3 of u_f with 0.5 s of the run left, it ends exactly on u_f; and (2.11):
+// every sample whose u', u'', u''' lie outside the intervals reported with it (by 1e-9) is a
+// declared one, a recovery after a limit change or a disturbance faster than the motion.
+// Torque and the jerk's sign changes are printed as measured
 // (docs/tss.md#what-holds-and-what-does-not).
 TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
   const std::filesystem::path dir = TSS_SOURCE_DIR "/scenarios/manipulator";
@@ -156,19 +159,13 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
   EXPECT_LE(kinematic.worst, 0) << kinematic.where;
   const Excess raw = judge(s, t, 0, 0, 0);
   const std::size_t u = t.column_index("u"), u_d = t.column_index("u_d"), du = t.column_index("du");
-  const std::size_t du_max = t.column_index("du_max"), ddu = t.column_index("ddu");
-  const std::size_t ddu_min = t.column_index("ddu_min"), ddu_max = t.column_index("ddu_max");
   const std::size_t jerk = t.column_index("dddu");
-  double lead = 0, outside = 0;
-  long backward = 0, outside_samples = 0, flips = 0, moving = 0;
+  double lead = 0;
+  long backward = 0, flips = 0, moving = 0;
   int last_sign = 0;
   for (std::size_t k = 0; k < t.row_count(); ++k) {
     lead = std::max(lead, t.at(k, u) - t.at(k, u_d));
     if (k > 0 && t.at(k, u) < t.at(k - 1, u) - 1e-12 * s.path->length()) ++backward;
-    const double over = std::max({t.at(k, du) - t.at(k, du_max), t.at(k, ddu) - t.at(k, ddu_max),
-                                  t.at(k, ddu_min) - t.at(k, ddu)});
-    if (over > 1e-9) ++outside_samples;
-    outside = std::max(outside, over);
     const int sign = (t.at(k, jerk) > 1e-9) - (t.at(k, jerk) < -1e-9);
     if (sign != 0 && last_sign != 0 && sign != last_sign) ++flips;
     if (sign != 0) last_sign = sign;
@@ -176,6 +173,8 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
   }
   EXPECT_EQ(backward, 0);
   EXPECT_LE(lead, 1e-4);
+  const test::Containment inside = test::containment(t);
+  EXPECT_EQ(inside.undeclared, 0) << inside.outside << " samples outside, by up to " << inside.worst;
   const std::size_t last = t.row_count() - 1;
   const double end_gap = s.path->length() - t.at(last, u);
   for (std::size_t k = 0; k < t.row_count(); ++k) {
@@ -186,10 +185,11 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
       break;
     }
   }
-  std::printf("%s, profile method: limit excess %.3g (%s); u ahead of u_d %.3g; state outside the handed "
-              "bounds in %ld samples (by up to %.3g); jerk sign changes %.1f per second of motion; u_f - u at the "
-              "end %.3g\n",
-              GetParam().c_str(), raw.worst, raw.where.c_str(), lead, outside_samples, outside,
+  std::printf("%s, profile method: limit excess %.3g (%s); u ahead of u_d %.3g; state outside the reported "
+              "bounds in %ld samples (by up to %.3g; recovering %ld, disturbed %ld); jerk sign changes %.1f per "
+              "second of motion; u_f - u at the end %.3g\n",
+              GetParam().c_str(), raw.worst, raw.where.c_str(), lead, inside.outside, inside.worst,
+              run.summary.status_samples[3], run.summary.status_samples[4],
               static_cast<double>(flips) / std::max(1e-9, static_cast<double>(moving) * s.header.sample_time),
               end_gap);
 }
