@@ -100,33 +100,46 @@ double peak_deceleration(double p, double floor_a) {
   return std::max(floor_a, -std::sqrt(p));
 }
 
+// Whether the sample from state i (i samples of -jd from (v, a)) is itself a -jd sample of the
+// stop of a positive motion: the next acceleration stays above the floor and the next state
+// above the final arc. Inlined: the stop evaluates it up to 17 times.
+[[gnu::always_inline]] inline bool full_brake(double i, double v, double a, double floor_a,
+                                              const StopConstants::Direction& k) {
+  const double jd = k.jd, T = k.T;
+  const double a_i = a - i * jd * T;
+  const double c_i = v + i * T * a - i * i * jd * T * T / 2 + T * a_i / 2;
+  const double a_next = a_i - k.jd_T;
+  if (a_next < floor_a) return false;
+  const double s_next = -a_next * k.inv_ju_T;
+  return s_next <= 0 || unit_braking_room(s_next) * k.arc_scale <= c_i;
+}
+
+// The first phase's sample count before its corrections: from the continuous-time switching
+// time (peak deceleration from the velocity balance, as in the continuous stop). Inlined, as
+// full_brake.
+[[gnu::always_inline]] inline double first_phase_estimate(double v, double a, double floor_a,
+                                                          const StopConstants::Direction& k) {
+  const double p = std::max(0.0, (v + a * a * k.half_T * k.inv_jd_T) * k.peak_gain);
+  const double peak = peak_deceleration(p, floor_a);
+  return std::max(1.0, exact_floor((a - peak) * k.inv_jd_T));
+}
+
 // Fastest stop of a positive motion from (v, a): braking at -jd, acceleration floor -room.
 Stop stop_positive(double v, double a, double room, const StopConstants::Direction& k) {
   const double jd = k.jd, T = k.T;
   const double floor_a = -std::max(room, -a);  // a state beyond the floor holds where it is
   const double arc_scale = k.arc_scale;
-  const double inv_jd_T = k.inv_jd_T, inv_ju_T = k.inv_ju_T, inv_T = k.inv_T;
-  // Whether the sample from state i (i samples of -jd from (v, a)) is itself a -jd sample:
-  // the next acceleration stays above the floor and the next state above the final arc.
-  const auto full_brake = [&](double i) {
-    const double a_i = a - i * jd * T;
-    const double c_i = v + i * T * a - i * i * jd * T * T / 2 + T * a_i / 2;
-    const double a_next = a_i - k.jd_T;
-    if (a_next < floor_a) return false;
-    const double s_next = -a_next * inv_ju_T;
-    return s_next <= 0 || unit_braking_room(s_next) * arc_scale <= c_i;
-  };
+  const double inv_ju_T = k.inv_ju_T, inv_T = k.inv_T;
   // Phase 1 length. Riding the hold or the final arc it is 0 (one test); otherwise start from
-  // the continuous-time switching time (peak deceleration from the velocity balance, as in the
-  // continuous stop) and correct it by whole samples: the predicate is monotone (true, then
-  // false), and the estimate is within a few samples.
+  // the estimate and correct it by whole samples: the predicate is monotone (true, then false),
+  // and the estimate is within a few samples.
   double n1 = 0;
-  if (full_brake(0)) {
-    const double p = std::max(0.0, (v + a * a * k.half_T * inv_jd_T) * k.peak_gain);
-    const double peak = peak_deceleration(p, floor_a);
-    n1 = std::max(1.0, exact_floor((a - peak) * inv_jd_T));
-    for (int j = 0; j < precision::max_sample_corrections && full_brake(n1); ++j) n1 += 1;
-    for (int j = 0; j < precision::max_sample_corrections && n1 > 1 && !full_brake(n1 - 1); ++j) n1 -= 1;
+  if (full_brake(0, v, a, floor_a, k)) {
+    n1 = first_phase_estimate(v, a, floor_a, k);
+    for (int j = 0; j < precision::max_sample_corrections && full_brake(n1, v, a, floor_a, k); ++j) n1 += 1;
+    for (int j = 0; j < precision::max_sample_corrections && n1 > 1 && !full_brake(n1 - 1, v, a, floor_a, k); ++j) {
+      n1 -= 1;
+    }
   }
   Motion s = hold_jerk({0, v, a}, -jd, n1, T);
 
@@ -181,6 +194,94 @@ StopConstants::Direction direction(double jd, double ju, double T) {
   return k;
 }
 
+// The bounds below multiply by reciprocals (their rounding is within the bounds' margin).
+
+// x(t) + max(v(t), 0)^2 / (2 w): how far t of jerk -jd from (v, a) and then a hold at -w until v
+// is 0 move (the hold's displacement for any duration is at most that); half_inv_w = 1 / (2 w).
+double braking_reach(double t, double v, double a, double jd, double half_inv_w) {
+  const double v_t = std::max(v + t * (a - jd * t / 2), 0.0);
+  return t * (v + t * (a / 2 - jd * t * kSixth)) + v_t * v_t * half_inv_w;
+}
+
+// The root of v + a t - jd t^2 / 2 where it rises through 0 (sign -1) or falls through 0 (sign 1);
+// NaN when it has none. inv_jd = 1 / jd.
+double velocity_root(double v, double a, double jd, double inv_jd, double sign) {
+  return (a + sign * std::sqrt(a * a + 2 * jd * v)) * inv_jd;
+}
+
+// A lower bound on stop_positive(v, a, room, k).offset; -infinity where its conditions fail. The
+// proof is at docs/filter.md#fast-path: the first phase lasts t in [t_lo, t_hi] (its estimate,
+// corrected by at most max_sample_corrections, or 0 when its first sample is not a full brake),
+// over which braking_reach is least at an end or where v(t) rises through 0; the hold ends once
+// the final arc is within reach (from at most w^2 / (2 ju) + w T / 2 + ju T^2 / 8 of velocity),
+// the two transition samples move at least -T (speed + T (a_max + w) / 2) each, the final arc at
+// least 0; the margin 2^-20 M is as in the upper bound.
+double positive_stop_lower_bound(double v, double a, double room, const StopConstants::Direction& k) {
+  const double infinity = std::numeric_limits<double>::infinity();
+  const double jd = k.jd, ju = k.ju, T = k.T;
+  const double floor_a = -std::max(room, -a);  // as stop_positive
+  const double w = -floor_a;
+  const double a_up = std::max(a, 0.0);
+  if (!(w >= 0x1p-500 && a_up <= 0x1p10 * w && jd * T <= 0x1p10 * w)) return -infinity;
+  const double half_inv_w = 0.5 / w, inv_jd = k.inv_jd_T * T, inv_ju = k.inv_ju_T * T;
+  double n_lo = 0, n_hi = 0;
+  if (full_brake(0, v, a, floor_a, k)) {
+    const double estimate = first_phase_estimate(v, a, floor_a, k);
+    n_lo = std::max(1.0, estimate - precision::max_sample_corrections);
+    n_hi = estimate + precision::max_sample_corrections;
+  }
+  const double t_lo = n_lo * T, t_hi = n_hi * T;
+  double least = std::min(braking_reach(t_lo, v, a, jd, half_inv_w), braking_reach(t_hi, v, a, jd, half_inv_w));
+  if (v < 0 && a * a + 2 * jd * v >= 0) {
+    const double rise = std::clamp(velocity_root(v, a, jd, inv_jd, -1), t_lo, t_hi);
+    least = std::min(least, braking_reach(rise, v, a, jd, half_inv_w));
+  }
+  const double a_max = std::max(a_up, w) + jd * t_hi;
+  const double speed = std::abs(v) + std::max(a_up, w) * t_hi + jd * t_hi * t_hi + T * (a_max + w);
+  const double hold_end = w * w * inv_ju / 2 + w * T / 2 + ju * T * T / 8 + T * (w + a_max) / 2;
+  const double arc_samples = w * k.inv_ju_T + 1;
+  const double duration = t_hi + 2 * speed * half_inv_w + (arc_samples + 4) * T;
+  const double magnitude = speed * duration + ju * T * T * T * arc_samples * arc_samples * arc_samples;
+  const double bound = least - (hold_end * hold_end + T * speed * (a_max + w)) * half_inv_w - 2 * T * speed -
+                       T * T * (a_max + w) - 0x1p-20 * magnitude - 0x1p-1000;
+  return bound >= -std::numeric_limits<double>::max() ? bound : -infinity;
+}
+
+// An upper bound on stop_positive(v, a, room, k).offset; +infinity where its
+// conditions fail. The proof is at docs/filter.md#fast-path: with w = -floor_a and t_f = (a + w) / jd
+// (when -jd brings a down to the floor), braking_reach is largest at t_f, or where v(t) falls
+// through 0 before it (or at 0), so the first phase and the hold move at most that whatever their
+// sample counts; the two transition samples move at most T (v_peak + T a+) each, the final arc at
+// most ju T^3 (w / (ju T) + 1)^3 / 6; the margin 2^-20 M (M: the largest speed times the longest
+// duration) exceeds the rounding of both computations.
+double positive_stop_upper_bound(double v, double a, double room, const StopConstants::Direction& k) {
+  const double infinity = std::numeric_limits<double>::infinity();
+  const double jd = k.jd, ju = k.ju, T = k.T;
+  const double w = std::max(room, -a);  // -floor_a of stop_positive: a >= -w
+  const double a_up = std::max(a, 0.0);
+  // w not small against the accelerations: their rounding stays small against w.
+  if (!(w >= 0x1p-500 && a_up <= 0x1p10 * w && jd * T <= 0x1p10 * w)) return infinity;
+  const double half_inv_w = 0.5 / w, inv_jd = k.inv_jd_T * T;
+  const double t_f = (a + w) * inv_jd;
+  double most = 0;  // braking_reach(0)
+  if (v + t_f * (a - jd * t_f / 2) >= 0) {
+    most = std::max(most, braking_reach(t_f, v, a, jd, half_inv_w));
+  } else if (a * a + 2 * jd * v >= 0) {
+    most = std::max(most, braking_reach(velocity_root(v, a, jd, inv_jd, 1), v, a, jd, half_inv_w));
+  }
+  const double v_peak = std::max(v + a_up * a_up * inv_jd / 2, 0.0);
+  const double arc_samples = w * k.inv_ju_T + 1;
+  // Magnitudes: t_max bounds the first phase (its estimate is at most (a + w) / (jd T), corrected
+  // by at most max_sample_corrections), speed every velocity of the stop, duration the stop's.
+  const double t_max = t_f + (precision::max_sample_corrections + 2) * T;
+  const double speed = std::abs(v) + std::max(a_up, w) * t_max + jd * t_max * t_max + T * (a_up + 2 * w + jd * t_max);
+  const double duration = t_max + 2 * speed * half_inv_w + (arc_samples + 4) * T;
+  const double magnitude = speed * duration + ju * T * T * T * arc_samples * arc_samples * arc_samples;
+  const double bound = most + (T * a_up * v_peak + T * T * a_up * a_up / 4) * half_inv_w + 2 * T * (v_peak + T * a_up) +
+                       ju * T * T * T * arc_samples * arc_samples * arc_samples / 6 + 0x1p-20 * magnitude + 0x1p-1000;
+  return bound <= std::numeric_limits<double>::max() ? bound : infinity;
+}
+
 }  // namespace
 
 double braking_room(double w, double J, double T) { return J * T * T * unit_braking_room(w / (J * T)); }
@@ -225,6 +326,24 @@ Stop fastest_stop(double de, double dde, const StopLimits& limits, double T) {
   }
   const Stop mirrored = stop_positive(-de, -dde, limits.room_up, direction(up, down, T));
   return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples};
+}
+
+// fastest_stop's branches: the offset of a positive motion is stop_positive's, of a negative one
+// the negated stop_positive of the mirrored motion.
+double stop_offset_upper_bound(double de, double dde, double room_up, double room_down, const StopConstants& k) {
+  if (positive_motion(de, dde, k.positive.T, k.negative.jd_T, k.positive.arc_scale, k.positive.jd_T,
+                      k.negative.arc_scale)) {
+    return positive_stop_upper_bound(de, dde, room_down, k.positive);
+  }
+  return -positive_stop_lower_bound(-de, -dde, room_up, k.negative);
+}
+
+double stop_offset_lower_bound(double de, double dde, double room_up, double room_down, const StopConstants& k) {
+  if (positive_motion(de, dde, k.positive.T, k.negative.jd_T, k.positive.arc_scale, k.positive.jd_T,
+                      k.negative.arc_scale)) {
+    return positive_stop_lower_bound(de, dde, room_down, k.positive);
+  }
+  return -positive_stop_upper_bound(-de, -dde, room_up, k.negative);
 }
 
 }  // namespace tss::filter

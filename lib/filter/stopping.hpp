@@ -57,6 +57,14 @@ struct StopConstants {
 // (jerk_up, jerk_down, T).
 Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& constants);
 
+// Bounds on fastest_stop(de, dde, room_up, room_down, constants).offset from a few operations,
+// without the stop (docs/filter.md#fast-path): at most the upper, at least the lower, each
+// infinite where it cannot tell (an acceleration floor small against the accelerations). Far
+// from the braking surface they are within a few samples' motion of the offset: the filter
+// tells from them that a state is off the surface.
+double stop_offset_upper_bound(double de, double dde, double room_up, double room_down, const StopConstants& constants);
+double stop_offset_lower_bound(double de, double dde, double room_up, double room_down, const StopConstants& constants);
+
 // The discrete braking arc at rate J > 0 and sample time T: from a velocity v above a bound
 // (v > 0 relative to it), acceleration a and c = v + T a / 2 >= 0 (the next velocity if the next
 // acceleration were 0), the most negative next acceleration -braking_acceleration(c) from
