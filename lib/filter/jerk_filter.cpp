@@ -236,6 +236,24 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
   double lo = allowed.lower, hi = allowed.upper;
   double f_lo = 0, f_hi = 0;
   bool have_lo = false, have_hi = false;
+  // Decision::fast: sigma_next(u) beyond the tolerance on the side of the hint, told from a bound
+  // on the stop's offset instead of the stop (docs/filter.md#fast-path: the computed sum with the
+  // bound is at least, or at most, the computed sigma_next). With the stop constants of these
+  // bounds (made at their second stop), and not where the next state would be this one again (at
+  // a velocity bound), so that the cruise below is recorded.
+  const auto far_beyond = [&](double u, bool below) {
+    if (bounds_memo_.stops < 2) return false;
+    const double zeroed = std::abs(u) < precision::zero_jerk_relative * (b.dddx_max - b.dddx_min) ? 0 : u;
+    if (same(state_.ddx + T * zeroed, state_.ddx) && same(state_.dx + T * state_.ddx + half_T2_ * zeroed, state_.dx)) {
+      return false;
+    }
+    const double e1 = e + T * (de + T * (dde / 2 + T * u / 6));
+    const double de1 = de + T * (dde + T * u / 2);
+    const double dde1 = dde + T * u;
+    const StopConstants& k = bounds_memo_.stop;
+    return below ? e1 + stop_offset_upper_bound(de1, dde1, limits.room_up, limits.room_down, k) < -sigma_tolerance
+                 : e1 + stop_offset_lower_bound(de1, dde1, limits.room_up, limits.room_down, k) > sigma_tolerance;
+  };
 
   // Off the surface the answer is mostly the full-bound jerk toward it, sample after sample:
   // when the last sample was one, test that end first. A result beyond the tolerance is the
@@ -243,6 +261,10 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
   // the stop's own jerk), so this only saves the evaluation of the current stop.
   // (Recorded for the cruise decision: what sigma_next took besides e.)
   if (side_ == SurfaceSide::below) {
+    if (fast_ && far_beyond(hi, true)) {
+      ++far_samples_;
+      return hi;
+    }
     f_hi = sigma_next(hi);
     have_hi = true;
     if (f_hi < -sigma_tolerance) {
@@ -250,6 +272,10 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
       return hi;
     }
   } else if (side_ == SurfaceSide::above) {
+    if (fast_ && far_beyond(lo, false)) {
+      ++far_samples_;
+      return lo;
+    }
     f_lo = sigma_next(lo);
     have_lo = true;
     if (f_lo > sigma_tolerance) {

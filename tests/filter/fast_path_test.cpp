@@ -7,10 +7,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "filter/jerk_filter.hpp"
+#include "filter/stopping.hpp"
 #include "random_cases.hpp"
 
 // Every malloc of this program is counted, but not with the sanitizers.
@@ -27,6 +29,7 @@ bool same(const State& a, const State& b) { return same(a.x, b.x) && same(a.dx, 
 
 struct Totals {
   long samples = 0, differing = 0, cruise = 0;
+  long far = 0;            // samples found far off the braking surface without a stop
   long parabola_rest = 0;  // samples on a parabola (ddr != 0) with jerk 0
   long jittered = 0;       // samples whose bounds differ from the last sample's
 };
@@ -96,6 +99,7 @@ void run_transient(testing::CaseGenerator& g, double T, int len, Totals& totals)
     }
   }
   totals.cruise += fast.cruise_samples();
+  totals.far += fast.far_samples();
 }
 
 TEST(FilterFastPath, EqualsTheFullDecisionBitForBitOnRandomTransients) {
@@ -107,12 +111,14 @@ TEST(FilterFastPath, EqualsTheFullDecisionBitForBitOnRandomTransients) {
     run_transient(generator, T, static_cast<int>(generator.uniform(200, 3000)), totals);
     ++transients;
   }
-  std::printf("%d transients, %ld samples, %ld by the cruise path, %ld resting on a parabola, %ld with jittered "
-              "bounds, %ld differing\n",
-              transients, totals.samples, totals.cruise, totals.parabola_rest, totals.jittered, totals.differing);
+  std::printf("%d transients, %ld samples, %ld by the cruise path, %ld far off the braking surface, %ld resting on a "
+              "parabola, %ld with jittered bounds, %ld differing\n",
+              transients, totals.samples, totals.cruise, totals.far, totals.parabola_rest, totals.jittered,
+              totals.differing);
   EXPECT_EQ(totals.differing, 0);
   EXPECT_GE(totals.samples, 100000);
   EXPECT_GT(totals.cruise, totals.samples / 20) << "the fast path should be exercised";
+  EXPECT_GT(totals.far, totals.samples / 10) << "the far test should be exercised";
   EXPECT_GT(totals.parabola_rest, totals.samples / 100) << "resting on parabolas should be exercised";
   EXPECT_GT(totals.jittered, totals.samples / 20) << "bounds that change every sample should be exercised";
 }
@@ -163,6 +169,53 @@ TEST(FilterFastPath, EqualsTheFullDecisionLeavingAParabolaForAVelocityBound) {
       EXPECT_GT(left, 0) << "the reference should leave the bounds";
     }
   }
+}
+
+// The bounds on the stop's offset that the far test uses hold on random stops (states, bounds and
+// sample times over many decades, zeros and subnormals among them), and are tight for many.
+TEST(FilterFastPath, StopOffsetBoundsHoldOnRandomStops) {
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
+  const auto sign = [&] { return unit(rng) < 0.5 ? -1.0 : 1.0; };
+  const double specials[] = {0.0, -0.0, 1e-300, -1e-300, 4.9e-324, 1.0, -1.0};
+  const long count = 1000000;
+  long bounded = 0, tight = 0, outside = 0;
+  for (long i = 0; i < count; ++i) {
+    const double T = i % 3 == 0 ? 1e-3 : (i % 3 == 1 ? 1e-2 : log_uniform(1e-5, 1e-1));
+    StopLimits limits{log_uniform(1e-2, 1e5), log_uniform(1e-2, 1e5), log_uniform(1e-9, 1e3), log_uniform(1e-9, 1e3)};
+    double de = sign() * log_uniform(1e-12, 1e4), dde = sign() * log_uniform(1e-10, 1e4);
+    if (i % 2 == 0) {  // the filter's scales, accelerations up to and beyond the rooms
+      limits = {log_uniform(1, 100), log_uniform(1, 100), log_uniform(0.1, 20), log_uniform(0.1, 20)};
+      de = sign() * log_uniform(1e-6, 10);
+      dde = i % 4 == 0 ? (unit(rng) < 0.5 ? limits.room_up : -limits.room_down) * 1.2 * unit(rng)
+                       : sign() * log_uniform(1e-6, 20);
+    }
+    if (i % 97 == 0) de = specials[i % 7];
+    if (i % 89 == 0) dde = specials[(i / 7) % 7];
+    if (i % 13 == 0) limits.jerk_down = limits.jerk_up;
+    const StopConstants constants(limits.jerk_up, limits.jerk_down, T);
+    const double offset = fastest_stop(de, dde, limits.room_up, limits.room_down, constants).offset;
+    const double upper = stop_offset_upper_bound(de, dde, limits.room_up, limits.room_down, constants);
+    const double lower = stop_offset_lower_bound(de, dde, limits.room_up, limits.room_down, constants);
+    if (!(lower <= offset && offset <= upper) || !same(offset, fastest_stop(de, dde, limits, T).offset)) {
+      if (++outside <= 5) {
+        std::printf("outside: de %.17g dde %.17g limits (%.17g %.17g %.17g %.17g) T %.17g: %.17g not in "
+                    "[%.17g, %.17g]\n",
+                    de, dde, limits.jerk_up, limits.jerk_down, limits.room_up, limits.room_down, T, offset, lower,
+                    upper);
+      }
+    }
+    if (std::isfinite(upper) && std::isfinite(lower)) {
+      ++bounded;
+      if (upper - lower <= 0.1 * std::abs(offset)) ++tight;
+    }
+  }
+  std::printf("%ld stops, %ld bounded both ways, %ld within 10 %% of the offset, %ld outside\n", count, bounded, tight,
+              outside);
+  EXPECT_EQ(outside, 0);
+  EXPECT_GT(bounded, count / 2);
+  EXPECT_GT(tight, count / 20);
 }
 
 // step() allocates nothing, on either decision, through transients, cruise, rest and resets.
