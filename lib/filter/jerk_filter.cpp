@@ -239,12 +239,13 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
   // Decision::fast: sigma_next(u) beyond the tolerance on the side of the hint, told from a bound
   // on the stop's offset instead of the stop (docs/filter.md#fast-path: the computed sum with the
   // bound is at least, or at most, the computed sigma_next). With the stop constants of these
-  // bounds (made at their second stop), and not where the next state would be this one again (at
-  // a velocity bound), so that the cruise below is recorded.
+  // bounds (made at their second stop), and not where the next sample would be this one again (at
+  // a velocity bound behind a ramp), so that the cruise below is recorded.
   const auto far_beyond = [&](double u, bool below) {
     if (bounds_memo_.stops < 2) return false;
     const double zeroed = std::abs(u) < precision::zero_jerk_relative * (b.dddx_max - b.dddx_min) ? 0 : u;
-    if (same(state_.ddx + T * zeroed, state_.ddx) && same(state_.dx + T * state_.ddx + half_T2_ * zeroed, state_.dx)) {
+    if (same(state_.ddx + T * zeroed, state_.ddx) && same(state_.dx + T * state_.ddx + half_T2_ * zeroed, state_.dx) &&
+        same(reference.dr + T * reference.ddr, reference.dr)) {
       return false;
     }
     const double e1 = e + T * (de + T * (dde / 2 + T * u / 6));
