@@ -241,7 +241,7 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
   // bound is at least, or at most, the computed sigma_next). With the stop constants of these
   // bounds (made at their second stop), and not where the next sample would be this one again (at
   // a velocity bound behind a ramp), so that the cruise below is recorded.
-  const auto far_beyond = [&](double u, bool below) {
+  const auto beyond_by_stop_bound = [&](double u, bool below) {
     if (bounds_memo_.stops < 2) return false;
     const double zeroed = std::abs(u) < precision::zero_jerk_relative * (b.dddx_max - b.dddx_min) ? 0 : u;
     if (same(state_.ddx + T * zeroed, state_.ddx) && same(state_.dx + T * state_.ddx + half_T2_ * zeroed, state_.dx) &&
@@ -262,8 +262,8 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
   // the stop's own jerk), so this only saves the evaluation of the current stop.
   // (Recorded for the cruise decision: what sigma_next took besides e.)
   if (side_ == SurfaceSide::below) {
-    if (fast_ && far_beyond(hi, true)) {
-      ++far_samples_;
+    if (fast_ && beyond_by_stop_bound(hi, true)) {
+      ++stop_bound_samples_;
       return hi;
     }
     f_hi = sigma_next(hi);
@@ -273,8 +273,8 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
       return hi;
     }
   } else if (side_ == SurfaceSide::above) {
-    if (fast_ && far_beyond(lo, false)) {
-      ++far_samples_;
+    if (fast_ && beyond_by_stop_bound(lo, false)) {
+      ++stop_bound_samples_;
       return lo;
     }
     f_lo = sigma_next(lo);

@@ -38,7 +38,8 @@
 // on the reference checks its feasibility against the kept limits, the on-reference test, and on
 // a parabola whether its slope is within an interval where the velocity bounds were proven out
 // of reach. Far off the braking surface, the full-bound jerk toward it is taken when bounds on the
-// next state's stop offset already put it beyond the tolerance, without the stop (the far test).
+// next state's stop offset already put it beyond the tolerance, without the stop (the stop-bound
+// test).
 // Riding the braking surface is not shortcut: whether the state is still on it to the tolerance
 // needs the stop's offset, whose rounding cannot be predicted. Decision::full runs the whole
 // decision every sample (for tests).
@@ -68,9 +69,9 @@ class JerkFilter final : public TrajectoryFilter {
   const State& state() const override { return state_; }
   // Samples decided by the cruise path since construction (a statistic for tests and benchmarks).
   long cruise_samples() const { return cruise_samples_; }
-  // Samples found far off the braking surface from a bound on the stop, without the stop (a
+  // Samples found off the braking surface from a bound on the stop, without the stop (a
   // statistic for tests and benchmarks).
-  long far_samples() const { return far_samples_; }
+  long stop_bound_samples() const { return stop_bound_samples_; }
   double sample_time() const override { return T_; }
 
  private:
@@ -153,7 +154,7 @@ class JerkFilter final : public TrajectoryFilter {
   bool zero_jerk_viable_tested(const Reference& reference, const Bounds& bounds);
 
   bool fast_ = true;
-  long cruise_samples_ = 0, far_samples_ = 0;
+  long cruise_samples_ = 0, stop_bound_samples_ = 0;
   // Column maxima of |dead_beat_gain_|, enlarged by the gain's measured relative error
   // gain_error_ (against a long double inverse), for the error bound of too_far_to_land.
   std::array<double, 3> gain_column_max_{};

@@ -29,7 +29,7 @@ bool same(const State& a, const State& b) { return same(a.x, b.x) && same(a.dx, 
 
 struct Totals {
   long samples = 0, differing = 0, cruise = 0;
-  long far = 0;            // samples found far off the braking surface without a stop
+  long stop_bound = 0;     // samples found off the braking surface from bounds on the stop
   long parabola_rest = 0;  // samples on a parabola (ddr != 0) with jerk 0
   long jittered = 0;       // samples whose bounds differ from the last sample's
 };
@@ -99,7 +99,7 @@ void run_transient(testing::CaseGenerator& g, double T, int len, Totals& totals)
     }
   }
   totals.cruise += fast.cruise_samples();
-  totals.far += fast.far_samples();
+  totals.stop_bound += fast.stop_bound_samples();
 }
 
 TEST(FilterFastPath, EqualsTheFullDecisionBitForBitOnRandomTransients) {
@@ -111,14 +111,14 @@ TEST(FilterFastPath, EqualsTheFullDecisionBitForBitOnRandomTransients) {
     run_transient(generator, T, static_cast<int>(generator.uniform(200, 3000)), totals);
     ++transients;
   }
-  std::printf("%d transients, %ld samples, %ld by the cruise path, %ld far off the braking surface, %ld resting on a "
+  std::printf("%d transients, %ld samples, %ld by the cruise path, %ld by the stop-bound test, %ld resting on a "
               "parabola, %ld with jittered bounds, %ld differing\n",
-              transients, totals.samples, totals.cruise, totals.far, totals.parabola_rest, totals.jittered,
+              transients, totals.samples, totals.cruise, totals.stop_bound, totals.parabola_rest, totals.jittered,
               totals.differing);
   EXPECT_EQ(totals.differing, 0);
   EXPECT_GE(totals.samples, 100000);
   EXPECT_GT(totals.cruise, totals.samples / 20) << "the fast path should be exercised";
-  EXPECT_GT(totals.far, totals.samples / 10) << "the far test should be exercised";
+  EXPECT_GT(totals.stop_bound, totals.samples / 10) << "the stop-bound test should be exercised";
   EXPECT_GT(totals.parabola_rest, totals.samples / 100) << "resting on parabolas should be exercised";
   EXPECT_GT(totals.jittered, totals.samples / 20) << "bounds that change every sample should be exercised";
 }
@@ -171,7 +171,7 @@ TEST(FilterFastPath, EqualsTheFullDecisionLeavingAParabolaForAVelocityBound) {
   }
 }
 
-// The bounds on the stop's offset that the far test uses hold on random stops (states, bounds and
+// The bounds on the stop's offset that the stop-bound test uses hold on random stops (states, bounds and
 // sample times over many decades, zeros and subnormals among them), and are tight for many.
 TEST(FilterFastPath, StopOffsetBoundsHoldOnRandomStops) {
   std::mt19937_64 rng(20261217);
