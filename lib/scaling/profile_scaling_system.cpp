@@ -353,22 +353,31 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
                (disturbed_ || inside(now, bounds_at(now, last_anticipated_, kBoundsOnly).bounds) ||
                 inside(now, bounds_at(now, last_effective_, kBoundsOnly).bounds) ||
                 inside(now, bounds_at(now, planned_, kBoundsOnly).bounds));
-  const filter::Reference desired{input.desired.u, input.desired.du, input.desired.ddu};
 
   // Toward u_d, S- as it will be where a brake onto u_d ends: S- tightens as the speed falls
   // (the joints' f'' u'^2 share of their acceleration), and a brake planned with the S- of now
   // runs past u_d. Toward rest at u_f, kRestShare of S- at rest there: the landing on u_f then
   // keeps room for the anticipation's narrowing on its last samples. Never past the current u'',
   // so a brake under way goes on.
+  // Where the brake ends depends on the S- it brakes with: estimated again with the S- found there.
   double desired_ddu_min = bounds.ddx_min;
   const double du = std::max(now.dx, 0.0);
-  const double brake_time = (du - input.desired.du) / -bounds.ddx_min;
-  if (brake_time > 0) {
+  double decel = -bounds.ddx_min;
+  for (int pass = 0; pass < kBrakeEndPasses && du > input.desired.du; ++pass) {
+    const double brake_time = (du - input.desired.du) / decel;
     const double end_speed = std::clamp(input.desired.du + input.desired.ddu * brake_time, 0.0, du);
-    const double distance = (du * du - end_speed * end_speed) / (-2 * bounds.ddx_min);
+    const double distance = (du * du - end_speed * end_speed) / (2 * decel);
     const BoundsEstimate end = intervals_at(std::clamp(now.x + distance, 0.0, path_->length()), end_speed, 0.0,
                                             effective_, kBoundsOnly);
-    desired_ddu_min = std::min(now.ddx, end.bounds.ddx_min);
+    desired_ddu_min = std::max(desired_ddu_min, std::min(now.ddx, kRestShare * end.bounds.ddx_min));
+    decel = -end.bounds.ddx_min;
+  }
+  // The filter lands on a reference it takes for a parabola; u_d's acceleration falling meanwhile
+  // (u_d''' < 0) would put u_d behind the landing. While u catches up from behind, the reference
+  // takes the acceleration u_d will have when the brake ends.
+  filter::Reference desired{input.desired.u, input.desired.du, input.desired.ddu};
+  if (now.x < input.desired.u && du > input.desired.du && input.desired.dddu < 0) {
+    desired.ddr += input.desired.dddu * (du - input.desired.du) / decel;
   }
   const double rest_ddu_min = std::min(
       now.ddx, kRestShare * intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly).bounds.ddx_min);

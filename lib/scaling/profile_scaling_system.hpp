@@ -16,16 +16,18 @@
 //      intervals R, S, U of u', u'', u''' at that state (bounds_estimator.hpp, torque from the
 //      table); R+ is the joint velocity limit, S+ is also taken where a positive u'' would be back
 //      at zero (the speed still rises meanwhile);
-//   2. one-step anticipation: the filter's step is tried on a copy; if the state it leads to lies
-//      outside the intervals of that state, R+ and S are narrowed to them (never past the
-//      current state) and the step is tried again, at most twice;
-//   3. three references are tried on copies of the filter: u_d, a speed reference (a ramp at the
+//   2. three references are tried on copies of the filter: u_d, a speed reference (a ramp at the
 //      target speed placed so that the filter's fastest change of speed lands on it) and rest at
-//      u_f; the one asking for the smallest jerk is stepped.
+//      u_f; the one asking for the smallest jerk is taken;
+//   3. anticipation: if the state that step leads to lies outside the intervals of that state
+//      (with the disturbance as it will be then), R+ and S are narrowed to them and step 2 is
+//      made again (docs/tss.md#anticipation).
 // u = u_d whenever u_d is feasible; otherwise u follows the target speed, and delays are
-// recovered as fast as the bounds allow (thesis §2.1). R- = 0: u never goes back.
+// recovered as fast as the bounds allow (thesis §2.1). R- = 0: u never goes back. The bounds
+// reported with a sample are the intervals at its own state, which (2.11) is about.
 // After the limits change so that the current motion breaks them, the samples until the state
-// is inside its intervals again are a declared recovery (BoundsStatus::recovering).
+// is inside its intervals again are a declared recovery (BoundsStatus::recovering); so are those
+// where the measured disturbance moved the intervals past the state (BoundsStatus::disturbed).
 //
 // Pure computation: the dynamics come through DynamicsModel, so no MuJoCo here.
 
@@ -139,6 +141,8 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr double kBrakeShare = 0.8;
   // Share of S- at rest at u_f that the stop at u_f is planned with.
   static constexpr double kRestShare = 0.98;
+  // Estimates of where a brake onto u_d ends, each with the S- the one before found there.
+  static constexpr int kBrakeEndPasses = 3;
   // Times step 2 is made again with narrowed bounds (step 3).
   static constexpr int kAnticipationSteps = 4;
   // Narrowed this share of a bound (at least 1) inside it, for what the anticipation does not

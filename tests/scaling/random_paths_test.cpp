@@ -4,7 +4,7 @@
 // limits). Every sample of every run is checked: every interval reported valid, u never going
 // back, landing exactly on u_f when the run reaches it with 0.5 s to spare, and kinematic limits
 // within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured). Asserted as measured: u
-// ahead of u_d by at most 0.03 (0.0241), samples outside the reported bounds (2.11) that the TSS
+// ahead of u_d by at most 0.02 (0.0136; the target is 1e-9 of u_f), samples outside the reported bounds (2.11) that the TSS
 // did not declare (kUndeclaredSamples). Torque excess and the jerk's sign changes are printed.
 
 #include <algorithm>
@@ -39,8 +39,9 @@ struct Worst {
   long outside = 0, undeclared = 0;  // samples outside the reported bounds (2.11); not declared
   std::vector<double> torques, flips;
   std::string creeping;  // which cases crept: index, when near u_f, u_f - u at the end
-  std::string kinematic_where;
-  std::string undeclared_where;  // the cases with undeclared samples outside: how many, from when  // the case, column and time of the largest kinematic excess
+  std::string kinematic_where;   // the case, column and time of the largest kinematic excess
+  std::string lead_where;        // the case and time where u is furthest ahead of u_d
+  std::string undeclared_where;  // the cases with undeclared samples outside: how many, from when
 };
 
 void check_run(const scenario::ManipulatorScenario& s, const io::Trace& t, Worst& w) {
@@ -79,7 +80,10 @@ void check_run(const scenario::ManipulatorScenario& s, const io::Trace& t, Worst
       ++w.invalid;
     }
     if (k > 0 && t.at(k, u) < t.at(k - 1, u) - 1e-12 * s.path->length()) ++w.backward;
-    w.lead = std::max(w.lead, t.at(k, u) - t.at(k, u_d));
+    if (t.at(k, u) - t.at(k, u_d) > w.lead) {
+      w.lead = t.at(k, u) - t.at(k, u_d);
+      w.lead_where = "case " + std::to_string(w.torques.size()) + " at t = " + std::to_string(t.at(k, 0));
+    }
     const int sign = (t.at(k, jerk) > 1e-9) - (t.at(k, jerk) < -1e-9);
     if (sign != 0 && last_sign != 0 && sign != last_sign) ++flips;
     if (sign != 0) last_sign = sign;
@@ -148,12 +152,12 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
     check_run(s, run.trace, w);
   }
   std::printf("%s, %d random splines, profile method: kinematic excess at most %.3g (%s); u ahead of u_d at most "
-              "%.3g; backward steps %ld; invalid intervals %ld; outside the reported bounds %ld samples, %ld of them undeclared; finished %ld, creeping %ld; torque or torque-rate "
+              "%.3g (%s); backward steps %ld; invalid intervals %ld; outside the reported bounds %ld samples, %ld of them undeclared; finished %ld, creeping %ld; torque or torque-rate "
               "excess median %.3g, max %.3g; jerk sign changes per second median %.1f, max %.1f\n",
-              GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.creep,
+              GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.lead_where.c_str(), w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.creep,
               median(w.torques), w.torque, median(w.flips), *std::max_element(w.flips.begin(), w.flips.end()));
   EXPECT_LE(w.kinematic, 1e-6) << w.kinematic_where;
-  EXPECT_LE(w.lead, 0.03);
+  EXPECT_LE(w.lead, 0.02) << w.lead_where;
   EXPECT_EQ(w.backward, 0);
   EXPECT_EQ(w.invalid, 0);
   EXPECT_EQ(w.creep, 0) << w.creeping;
