@@ -38,8 +38,9 @@ FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& s, int
   return share;
 }
 
-std::vector<std::string> feedback_share_notes(const scenario::ManipulatorScenario& s) {
-  const FeedbackShare share = measure_feedback_share(s);
+FeedbackShare feedback_reserve(const FeedbackShare& share) { return {1.2 * share.torque, 1.2 * share.torque_rate}; }
+
+std::vector<std::string> feedback_share_notes(const scenario::ManipulatorScenario& s, const FeedbackShare& share) {
   const scaling::JointLimits& limits = s.limits.at(0);
   std::vector<std::string> notes;
   const auto number = [](double v) {

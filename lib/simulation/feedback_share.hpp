@@ -24,9 +24,14 @@ struct FeedbackShare {
 
 FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& scenario, int samples = 2000);
 
+// What the profile TSS holds back for the feedback: the share with a fifth more, for the longer
+// run (its largest value over 2000 samples is about 3.5 standard deviations).
+FeedbackShare feedback_reserve(const FeedbackShare& share);
+
 // One line per joint where that share alone already exceeds a limit in force at t = 0 (half the
 // torque range, or the smaller torque-rate bound): no TSS can hold that limit with this noise and
 // these gains, and the run says so instead of failing silently.
-std::vector<std::string> feedback_share_notes(const scenario::ManipulatorScenario& scenario);
+std::vector<std::string> feedback_share_notes(const scenario::ManipulatorScenario& scenario,
+                                              const FeedbackShare& share);
 
 }  // namespace tss::simulation

@@ -10,6 +10,7 @@
 #include "io/trace_columns.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/feedback_share.hpp"
+#include "simulation/holding_torque.hpp"
 
 namespace tss::simulation {
 
@@ -73,7 +74,11 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   summary.max_tracking_error.assign(static_cast<std::size_t>(n), 0.0);
   summary.saturated_samples.assign(static_cast<std::size_t>(n), 0);
   if (!scenario.model_note.empty()) summary.notes.push_back(scenario.model_note);
-  for (std::string& note : feedback_share_notes(scenario)) summary.notes.push_back(std::move(note));
+  const FeedbackShare share = measure_feedback_share(scenario);
+  for (std::string& note : feedback_share_notes(scenario, share)) summary.notes.push_back(std::move(note));
+  // The reserve is held back only by a scaled run; the time law alone holds nothing back.
+  const Eigen::VectorXd reserve = scenario.scaling ? feedback_reserve(share).torque : Eigen::VectorXd::Zero(n);
+  for (std::string& note : holding_torque_notes(scenario, reserve)) summary.notes.push_back(std::move(note));
 
   ClosedLoop loop(scenario, std::move(source));
   const auto& torque_min = loop.controller().torque_min();

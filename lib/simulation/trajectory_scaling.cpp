@@ -10,10 +10,8 @@
 namespace tss::simulation {
 
 std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& s) {
-  // The feedback's share at rest, with a fifth more for the longer run (its largest value over
-  // 2000 samples is about 3.5 standard deviations).
-  const FeedbackShare share = measure_feedback_share(s);
-  scaling::FeedbackReserve reserve{1.2 * share.torque, 1.2 * share.torque_rate};
+  const FeedbackShare held_back = feedback_reserve(measure_feedback_share(s));
+  scaling::FeedbackReserve reserve{held_back.torque, held_back.torque_rate};
   simulation::ControllerDynamics dynamics(*s.model, s.controller);
   // The TSS's own copy of the schedule, checked when the scenario was read.
   return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, s.limits, std::move(reserve),

@@ -2,7 +2,8 @@
 // arms, seeded splines through four random waypoints in the middle half of every joint's range,
 // with a quintic time law of random travel time (0.4-2 s, mostly too fast for the arm's torque
 // limits). Every sample of every run is checked: every interval reported valid, u never going
-// back, landing exactly on u_f when the run reaches it with 0.5 s to spare, and kinematic limits
+// back, landing exactly on u_f when the run reaches it with 0.5 s to spare, every run at rest
+// short of u_f explained by a holding-torque note on its path, and kinematic limits
 // within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured). Asserted as measured: u
 // ahead of u_d by at most 0.02 (0.0136; the target is 1e-9 of u_f), samples outside the reported bounds (2.11) that the TSS
 // did not declare (kUndeclaredSamples). Torque excess and the jerk's sign changes are printed.
@@ -36,15 +37,20 @@ constexpr long kUndeclaredSamples = 30;
 struct Worst {
   double kinematic = 0, torque = 0, lead = 0;
   long backward = 0, invalid = 0, creep = 0, finished = 0;
+  long unheld = 0;       // runs whose path cannot be held at rest within the TSS's torque range somewhere
+  long moving = 0;       // runs still moving at the end, short of u_f (the run too short)
+  long unexplained = 0;  // runs at rest short of u_f although their path can be held everywhere
   long outside = 0, undeclared = 0;  // samples outside the reported bounds (2.11); not declared
   std::vector<double> torques, flips;
   std::string creeping;  // which cases crept: index, when near u_f, u_f - u at the end
   std::string kinematic_where;   // the case, column and time of the largest kinematic excess
   std::string lead_where;        // the case and time where u is furthest ahead of u_d
   std::string undeclared_where;  // the cases with undeclared samples outside: how many, from when
+  std::string unexplained_where;  // the runs that stop short although their path can be held
 };
 
-void check_run(const scenario::ManipulatorScenario& s, const io::Trace& t, Worst& w) {
+void check_run(const scenario::ManipulatorScenario& s, const simulation::ManipulatorRunResult& run, Worst& w) {
+  const io::Trace& t = run.trace;
   const Eigen::Index n = s.dof();
   const scaling::JointLimits& limits = s.limits.at(0);
   const auto col = [&](const std::string& name) { return t.column_index(name); };
@@ -100,7 +106,18 @@ void check_run(const scenario::ManipulatorScenario& s, const io::Trace& t, Worst
       break;
     }
   }
-  if (end_gap <= 1e-9 * s.path->length()) ++w.finished;
+  const bool finished = end_gap <= 1e-9 * s.path->length();
+  if (finished) ++w.finished;
+  const bool held = std::none_of(run.summary.notes.begin(), run.summary.notes.end(), [](const std::string& note) {
+    return note.find("holding the arm at rest") != std::string::npos;
+  });
+  if (!held) ++w.unheld;
+  const bool at_rest = t.at(t.row_count() - 1, du) <= 1e-9;
+  if (!finished && !at_rest) ++w.moving;
+  if (!finished && at_rest && held) {
+    ++w.unexplained;
+    w.unexplained_where += " case " + std::to_string(w.torques.size()) + " (u_f - u at the end " + std::to_string(end_gap) + ")";
+  }
   const test::Containment inside = test::containment(t);
   w.outside += inside.outside;
   w.undeclared += inside.undeclared;
@@ -149,18 +166,19 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
     s.scaling_settings.method = ScalingMethod::profile;
     s.sensor.seed = random();
     const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
-    check_run(s, run.trace, w);
+    check_run(s, run, w);
   }
   std::printf("%s, %d random splines, profile method: kinematic excess at most %.3g (%s); u ahead of u_d at most "
-              "%.3g (%s); backward steps %ld; invalid intervals %ld; outside the reported bounds %ld samples, %ld of them undeclared; finished %ld, creeping %ld; torque or torque-rate "
+              "%.3g (%s); backward steps %ld; invalid intervals %ld; outside the reported bounds %ld samples, %ld of them undeclared; finished %ld, still moving at the end %ld (the paths of %ld cannot be held at rest within the TSS's torque range somewhere), creeping %ld; torque or torque-rate "
               "excess median %.3g, max %.3g; jerk sign changes per second median %.1f, max %.1f\n",
-              GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.lead_where.c_str(), w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.creep,
+              GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.lead_where.c_str(), w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.moving, w.unheld, w.creep,
               median(w.torques), w.torque, median(w.flips), *std::max_element(w.flips.begin(), w.flips.end()));
   EXPECT_LE(w.kinematic, 1e-6) << w.kinematic_where;
   EXPECT_LE(w.lead, 0.02) << w.lead_where;
   EXPECT_EQ(w.backward, 0);
   EXPECT_EQ(w.invalid, 0);
   EXPECT_EQ(w.creep, 0) << w.creeping;
+  EXPECT_EQ(w.unexplained, 0) << w.unexplained_where;
   EXPECT_LE(w.undeclared, kUndeclaredSamples) << w.undeclared_where;
 }
 
