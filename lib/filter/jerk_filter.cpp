@@ -339,7 +339,7 @@ JerkInterval JerkFilter::viable_state_interval(const Bounds& b) {
   AccelerationMemo& m = state_acceleration_;
   if (!(m.valid && same(m.part.ddx, state_.ddx))) {
     // Field by field (see cached_stop).
-    m.part = viable_acceleration(state_.ddx, b, T_);
+    m.part = viable_acceleration(state_.ddx, b, T_, bounds_memo_.rise, bounds_memo_.fall);
     m.zero_within = false;
     m.certain_low = 0;
     m.certain_high = -1;
@@ -349,7 +349,7 @@ JerkInterval JerkFilter::viable_state_interval(const Bounds& b) {
 }
 
 void JerkFilter::use_reference_acceleration(double ddr, const Bounds& b) {
-  const ViableAcceleration part = viable_acceleration(ddr, b, T_);
+  const ViableAcceleration part = viable_acceleration(ddr, b, T_, bounds_memo_.rise, bounds_memo_.fall);
   const double inf = std::numeric_limits<double>::infinity();
   AccelerationMemo& m = reference_acceleration_;  // field by field (see cached_stop)
   m.part = part;
@@ -528,6 +528,8 @@ void JerkFilter::use_bounds(const Bounds& b) {
   m.dx_high = high(b.dx_max);
   m.ddx_low = low(b.ddx_min);
   m.ddx_high = high(b.ddx_max);
+  m.rise = acceleration_margin(b.dddx_max, T_);
+  m.fall = acceleration_margin(-b.dddx_min, T_);
   m.valid = true;
   reference_acceleration_.valid = false;
   state_acceleration_.valid = false;

@@ -168,6 +168,7 @@ class JerkFilter final : public TrajectoryFilter {
     StopConstants stop;  // of the stop limits' jerks, for cached_stop: made at its second stop
     int stops = 0;       // stops made under these bounds, up to 2
     double dx_low = 0, dx_high = 0, ddx_low = 0, ddx_high = 0;  // within()'s limits
+    double rise = 0, fall = 0;  // viable_acceleration's margins (velocity_guard.hpp)
     bool valid = false;
   } bounds_memo_;
   // viable_acceleration of the reference's ddr and of the state's ddx, keyed on that ddx.

@@ -59,13 +59,35 @@ void restrict_to(JerkInterval& i, double lo, double hi) {
 
 }  // namespace
 
+namespace {
+
+// viable_acceleration with its jerk part given.
+ViableAcceleration with_reach(double ddx, const JerkInterval& jerk, const Bounds& b, double T) {
+  const double reach_up = ddx + T * jerk.upper, reach_down = -(ddx + T * jerk.lower);
+  return {ddx, jerk, reach_up, reach_down, reach_up > 0 ? braking_room(reach_up, -b.dddx_min, T) : 0,
+          reach_down > 0 ? braking_room(reach_down, b.dddx_max, T) : 0};
+}
+
+}  // namespace
+
 ViableAcceleration viable_acceleration(double ddx, const Bounds& b, double T) {
   // Jerk bound: hard. Then the acceleration bound at the next sample.
   JerkInterval jerk{b.dddx_min, b.dddx_max};
   restrict_to(jerk, (b.ddx_min - ddx) / T, (b.ddx_max - ddx) / T);
-  const double reach_up = ddx + T * jerk.upper, reach_down = -(ddx + T * jerk.lower);
-  return {ddx, jerk, reach_up, reach_down, reach_up > 0 ? braking_room(reach_up, -b.dddx_min, T) : 0,
-          reach_down > 0 ? braking_room(reach_down, b.dddx_max, T) : 0};
+  return with_reach(ddx, jerk, b, T);
+}
+
+double acceleration_margin(double jerk, double T) {
+  const double margin = jerk * T * (1 + 0x1p-50);
+  return margin >= 0x1p-1000 ? margin : std::numeric_limits<double>::infinity();
+}
+
+ViableAcceleration viable_acceleration(double ddx, const Bounds& b, double T, double rise, double fall) {
+  JerkInterval jerk{b.dddx_min, b.dddx_max};
+  if (!(b.ddx_max - ddx >= rise && ddx - b.ddx_min >= fall)) {
+    restrict_to(jerk, (b.ddx_min - ddx) / T, (b.ddx_max - ddx) / T);
+  }
+  return with_reach(ddx, jerk, b, T);
 }
 
 JerkInterval viable_jerk_interval(double dx, const ViableAcceleration& part, const Bounds& b, double T) {

@@ -39,6 +39,13 @@ struct ViableAcceleration {
   double room_up = 0, room_down = 0;
 };
 ViableAcceleration viable_acceleration(double ddx, const Bounds& b, double T);
+// viable_acceleration(ddx, b, T), bit for bit, without the acceleration bound's two quotients
+// where it cannot restrict the jerk bound (docs/filter.md#fast-path): when S+ - ddx >= rise and
+// ddx - S- >= fall, rise = acceleration_margin(U+, T) and fall = acceleration_margin(-U-, T),
+// for a caller that keeps those per bounds.
+ViableAcceleration viable_acceleration(double ddx, const Bounds& b, double T, double rise, double fall);
+// J T rounded up past its rounding: at least J T exactly (+infinity where J T is not normal).
+double acceleration_margin(double jerk, double T);
 JerkInterval viable_jerk_interval(double dx, const ViableAcceleration& part, const Bounds& b, double T);
 
 // Whether braking onto a velocity bound is out of reach: c = bound - v - T a / 2 (mirrored for
