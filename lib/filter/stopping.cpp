@@ -124,10 +124,31 @@ double peak_deceleration(double p, double floor_a) {
   return std::max(1.0, exact_floor((a - peak) * k.inv_jd_T));
 }
 
+// exact_floor(d / y) + 1 for d >= 0, y > 0, inv_y = 1 / y, without the division's latency
+// (docs/filter.md#fast-path): q = d inv_y and the rounded quotient are each within 2 eps q of
+// d / y, so when q is farther than 2^-48 (q + 1) from every whole number both have the floor of q
+// (q - m and m + 1 - q are exact for q >= 1, the latter within eps below); otherwise, and for a
+// q too large or not a number, the quotient is taken.
+double hold_samples(double d, double y, double inv_y) {
+  const double q = d * inv_y;
+  if (q < 0x1p40) {
+    const double m = exact_floor(q);
+    const double margin = 0x1p-48 * (q + 1);
+    if (q - m > margin && m + 1 - q > margin) return m + 1;
+  }
+  return exact_floor(d / y) + 1;
+}
+
 // Fastest stop of a positive motion from (v, a): braking at -jd, acceleration floor -room.
+// kShortcuts (fastest_stop with StopConstants, the filter's Decision::fast): the same stop, bit
+// for bit, by two shortcuts (docs/filter.md#fast-path): the hold's sample count from a product
+// (hold_samples), and without a hold the final arc's whole part guessed from the acceleration
+// (braking_acceleration uses a guess only if found right).
+template <bool kShortcuts>
 Stop stop_positive(double v, double a, double room, const StopConstants::Direction& k) {
   const double jd = k.jd, T = k.T;
   const double floor_a = -std::max(room, -a);  // a state beyond the floor holds where it is
+  const double inv_hold_step = kShortcuts ? 1 / (-floor_a * T) : 0;  // off the path of the hold
   const double arc_scale = k.arc_scale;
   const double inv_ju_T = k.inv_ju_T, inv_T = k.inv_T;
   // Phase 1 length. Riding the hold or the final arc it is 0 (one test); otherwise start from
@@ -149,14 +170,20 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
   const double floor_s = -floor_a * inv_ju_T;
   const double hold_room = unit_braking_room(floor_s) * arc_scale;
   double n2 = -1;  // no hold
-  double arc_guess = -1;  // of braking_acceleration's m: none
+  // Of braking_acceleration's m: without a hold the arc starts one sample from s.a, mostly at
+  // the whole part of -s.a / (ju T) (no guess for Decision::full).
+  double arc_guess = kShortcuts ? exact_floor(-s.a * inv_ju_T) : -1;
   double arc_m = 0;       // braking_acceleration's m
   if (c > hold_room) {
     // On the floor: hold it while the arc stays out of reach, then the second transition.
     const double floor_jerk = (floor_a - s.a) * inv_T;
     s = hold_jerk(s, floor_jerk, 1, T);
     c = s.v + T * s.a / 2;
-    n2 = c >= hold_room ? exact_floor((c - hold_room) / (-floor_a * T)) + 1 : 0;
+    if (kShortcuts) {
+      n2 = c >= hold_room ? hold_samples(c - hold_room, -floor_a * T, inv_hold_step) : 0;
+    } else {
+      n2 = c >= hold_room ? exact_floor((c - hold_room) / (-floor_a * T)) + 1 : 0;
+    }
     s = std::abs(s.a) >= std::numeric_limits<double>::min() && std::abs(n2) < 0x1p52 ? hold_acceleration(s, n2, T)
                                                                                      : hold_jerk(s, 0, n2, T);
     c = s.v + T * s.a / 2;
@@ -312,9 +339,9 @@ Stop fastest_stop(double de, double dde, double room_up, double room_down, const
   // jerk_down.
   if (positive_motion(de, dde, k.positive.T, k.negative.jd_T, k.positive.arc_scale, k.positive.jd_T,
                       k.negative.arc_scale)) {
-    return stop_positive(de, dde, room_down, k.positive);
+    return stop_positive<true>(de, dde, room_down, k.positive);
   }
-  const Stop mirrored = stop_positive(-de, -dde, room_up, k.negative);
+  const Stop mirrored = stop_positive<true>(-de, -dde, room_up, k.negative);
   return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples};
 }
 
@@ -322,9 +349,9 @@ Stop fastest_stop(double de, double dde, const StopLimits& limits, double T) {
   // The constants of the direction the motion takes only.
   const double up = limits.jerk_up, down = limits.jerk_down;
   if (positive_motion(de, dde, T, up * T, up * T * T, down * T, down * T * T)) {
-    return stop_positive(de, dde, limits.room_down, direction(down, up, T));
+    return stop_positive<false>(de, dde, limits.room_down, direction(down, up, T));
   }
-  const Stop mirrored = stop_positive(-de, -dde, limits.room_up, direction(up, down, T));
+  const Stop mirrored = stop_positive<false>(-de, -dde, limits.room_up, direction(up, down, T));
   return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples};
 }
 
