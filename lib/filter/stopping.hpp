@@ -54,7 +54,8 @@ struct StopConstants {
 };
 
 // fastest_stop(de, dde, {jerk_up, jerk_down, room_up, room_down}, T) with the constants of
-// (jerk_up, jerk_down, T).
+// (jerk_up, jerk_down, T), bit for bit, by the shortcuts of docs/filter.md#fast-path (the
+// overload above takes none: the tests compare the two).
 Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& constants);
 
 // Bounds on fastest_stop(de, dde, room_up, room_down, constants).offset from a few operations,
