@@ -127,8 +127,8 @@ double peak_deceleration(double p, double floor_a) {
 // exact_floor(d / y) + 1 for d >= 0, y > 0, inv_y = 1 / y, without the division's latency
 // (docs/filter.md#fast-path): q = d inv_y and the rounded quotient are each within 2 eps q of
 // d / y, so when q is farther than 2^-48 (q + 1) from every whole number both have the floor of q
-// (q - m and m + 1 - q are exact for q >= 1, the latter within eps below); otherwise, and for a
-// q too large or not a number, the quotient is taken.
+// (q - m and m + 1 - q are exact for q >= 1; for q < 1, 1 - q is within eps / 2); otherwise, and
+// for a q too large or not a number, the quotient is taken.
 double hold_samples(double d, double y, double inv_y) {
   const double q = d * inv_y;
   if (q < 0x1p40) {
