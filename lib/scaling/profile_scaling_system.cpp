@@ -1,7 +1,9 @@
 #include "scaling/profile_scaling_system.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -10,6 +12,11 @@
 namespace tss::scaling {
 
 namespace {
+
+// The same u bit for bit (so the same evaluations), and not NaN.
+bool same_u(double a, double b) {
+  return !std::isnan(a) && std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 bool inside(const filter::State& s, const filter::Bounds& b) {
   return s.dx >= b.dx_min && s.dx <= b.dx_max && s.ddx >= b.ddx_min && s.ddx <= b.ddx_max;
@@ -46,8 +53,9 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
       table_(*path_, dynamics, settings.profile_intervals),
       filter_(sample_time, filter::State{0, 0, 0}),
       estimator_(path_->dof(), settings.bounds),
-      point_(path_->dof()),
-      path_torque_(path_->dof()) {
+      state_sample_(path_->dof()),
+      next_state_sample_(path_->dof()),
+      elsewhere_sample_(path_->dof()) {
   const Eigen::Index n = path_->dof();
   if (reserve_.torque.size() != n || reserve_.torque_rate.size() != n || (reserve_.torque.array() < 0).any() ||
       (reserve_.torque_rate.array() < 0).any()) {
@@ -121,9 +129,10 @@ double ProfileScalingSystem::target_x_at(std::size_t i) {
   const double u = table_.node(static_cast<int>(i)), v = profile_.max_speed(u);
   // S- at that speed and rest in u''; U- the narrowest of rest, braking and accelerating (the
   // jerk and torque-rate terms 3 f'' u' u'' and (a' + 2 b) u' u'' move it with u'').
-  filter::Bounds there = intervals_at(u, v, 0.0, planned_, kBoundsOnly).bounds;
+  filter::Bounds there = intervals_at(u, v, 0.0, planned_, kBoundsOnly, elsewhere_sample_).bounds;
   for (const double ddu : {kBrakeShare * there.ddx_min, kBrakeShare * there.ddx_max}) {
-    there.dddx_min = std::max(there.dddx_min, intervals_at(u, v, ddu, planned_, kBoundsOnly).bounds.dddx_min);
+    there.dddx_min = std::max(there.dddx_min,
+                              intervals_at(u, v, ddu, planned_, kBoundsOnly, elsewhere_sample_).bounds.dddx_min);
   }
   // The brake from a speed s covers about s tau by time tau, so the largest s that it keeps under
   // the profile is a fixed point: bisection on s in [0, v] (feasible speeds form an interval),
@@ -155,19 +164,33 @@ std::pair<double, double> ProfileScalingSystem::target_at(double u) {
   return {std::sqrt(std::max(0.0, x)), (1 - w) * target_ddu_at(i) + w * target_ddu_at(i + 1)};
 }
 
-void ProfileScalingSystem::torque_at(double u, double du, double ddu) {
-  path_->evaluate(u, point_);
-  table_.evaluate(u, path_torque_);
+void ProfileScalingSystem::sample_at(double u, PathSample& into) {
+  if (same_u(into.u, u)) return;
+  for (PathSample* kept : {&state_sample_, &next_state_sample_, &elsewhere_sample_}) {
+    if (kept != &into && same_u(kept->u, u)) {
+      std::swap(*kept, into);
+      return;
+    }
+  }
+  path_->evaluate(u, into.point);
+  table_.evaluate(u, into.torque);
+  into.u = u;
+}
+
+void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample& into) {
+  sample_at(u, into);
   // The table's torque in the estimator's form (torque_model.hpp): tau = a u'' + b,
   // tau' = a u''' + b_rate, and the speed model anchored on this state.
-  const PathTorque& p = path_torque_;
+  const PathTorque& p = into.torque;
   TorqueAlongPath& t = torque_;
   t.a = p.a;
   t.b2 = p.b;
   t.b = (p.b * du + p.d) * du + p.c;
   t.b_rate = (p.da + 2 * p.b) * (du * ddu) + ((p.db * du + p.dd) * du + p.dc) * du + p.d * ddu;
   // The joints' Coulomb friction at the desired joint velocity and acceleration.
-  if (const CoulombFriction* friction = table_.friction()) friction->add_along_path(point_, du, ddu, t.b, t.b_rate);
+  if (const CoulombFriction* friction = table_.friction()) {
+    friction->add_along_path(into.point, du, ddu, t.b, t.b_rate);
+  }
   t.b0 = t.b - p.b * (du * du);
   t.r3 = p.db;
   t.r1 = p.dc;
@@ -176,14 +199,14 @@ void ProfileScalingSystem::torque_at(double u, double du, double ddu) {
 }
 
 BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double ddu, const JointLimits& limits,
-                                                  BoundsEstimator::SpeedCap cap) {
-  torque_at(u, du, ddu);
-  return estimator_.estimate(point_, du, ddu, torque_, limits, cap);
+                                                  BoundsEstimator::SpeedCap cap, PathSample& into) {
+  torque_at(u, du, ddu, into);
+  return estimator_.estimate(into.point, du, ddu, torque_, limits, cap);
 }
 
 double ProfileScalingSystem::speed_cap_at(double u, double du, const JointLimits& limits) {
-  torque_at(u, du, 0.0);
-  return estimator_.speed_cap_at(point_, torque_, limits);
+  torque_at(u, du, 0.0, elsewhere_sample_);
+  return estimator_.speed_cap_at(elsewhere_sample_.point, torque_, limits);
 }
 
 double ProfileScalingSystem::profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds,
@@ -245,16 +268,16 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
 }
 
 BoundsEstimate ProfileScalingSystem::bounds_at(const filter::State& state, const JointLimits& limits,
-                                               BoundsEstimator::SpeedCap cap) {
-  BoundsEstimate estimate =
-      intervals_at(std::clamp(state.x, 0.0, path_->length()), std::max(state.dx, 0.0), state.ddx, limits, cap);
+                                               BoundsEstimator::SpeedCap cap, PathSample& into) {
+  BoundsEstimate estimate = intervals_at(std::clamp(state.x, 0.0, path_->length()), std::max(state.dx, 0.0),
+                                         state.ddx, limits, cap, into);
   estimate.bounds.dx_max = estimate.velocity_bound;  // the high-speed cap is in the profile
   return estimate;
 }
 
 filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   const double u = std::clamp(now.x, 0.0, path_->length()), du = std::max(now.dx, 0.0), ddu = now.ddx;
-  const BoundsEstimate estimate = bounds_at(now, effective_, BoundsEstimator::SpeedCap::compute);
+  const BoundsEstimate estimate = bounds_at(now, effective_, BoundsEstimator::SpeedCap::compute, state_sample_);
   at_state_ = estimate.bounds;
   status_ = estimate.status;
   filter::Bounds bounds = estimate.bounds;
@@ -264,7 +287,7 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
     const double release = ddu / -bounds.dddx_min;
     const double du_later = du + ddu * release / 2;
     const double u_later = std::min(path_->length(), u + (du + du_later) / 2 * release);
-    const BoundsEstimate later = intervals_at(u_later, du_later, 0.0, effective_, kBoundsOnly);
+    const BoundsEstimate later = intervals_at(u_later, du_later, 0.0, effective_, kBoundsOnly, elsewhere_sample_);
     bounds.ddx_max = std::max(0.0, std::min(bounds.ddx_max, later.bounds.ddx_max));
   }
   // The target of the speed reference (next()): the speed the path allows from here. The node
@@ -301,13 +324,14 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   if (input.t > 0) {
     // What the loop commanded over the last period beyond the model of the motion asked.
     const double last_u = std::clamp(last_state_.x, 0.0, path_->length()), last_du = std::max(last_state_.dx, 0.0);
-    table_.evaluate(last_u, path_torque_);
+    // (bounds_now evaluated there last period.)
+    sample_at(last_u, state_sample_);
+    const PathTorque& last_torque = state_sample_.torque;
     const CoulombFriction* friction = table_.friction();
-    if (friction != nullptr) path_->evaluate(last_u, point_);
     const double alpha = std::min(1.0, filter_.sample_time() / reserve_.disturbance_time);
     for (Eigen::Index i = 0; i < disturbance_.size(); ++i) {
-      double model = path_torque_.torque(i, last_du, last_state_.ddx);
-      if (friction != nullptr) model += friction->at(i, point_.df[i] * last_du);
+      double model = last_torque.torque(i, last_du, last_state_.ddx);
+      if (friction != nullptr) model += friction->at(i, state_sample_.point.df[i] * last_du);
       disturbance_[i] += alpha * (input.previous_torque[i] - model - disturbance_[i]);
       // The limits move with it only where it leaves the play of +- the reserve: the noise's
       // feedback, which the reserve covers, then does not move the bounds the filter rides.
@@ -350,9 +374,9 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // since moved them past the state (a joint held by stiction, say). A declared recovery too,
   // until the state is inside again.
   disturbed_ = !recovering_ && !inside(now, at_state_) &&
-               (disturbed_ || inside(now, bounds_at(now, last_anticipated_, kBoundsOnly).bounds) ||
-                inside(now, bounds_at(now, last_effective_, kBoundsOnly).bounds) ||
-                inside(now, bounds_at(now, planned_, kBoundsOnly).bounds));
+               (disturbed_ || inside(now, bounds_at(now, last_anticipated_, kBoundsOnly, state_sample_).bounds) ||
+                inside(now, bounds_at(now, last_effective_, kBoundsOnly, state_sample_).bounds) ||
+                inside(now, bounds_at(now, planned_, kBoundsOnly, state_sample_).bounds));
 
   // Toward u_d, S- as it will be where a brake onto u_d ends: S- tightens as the speed falls
   // (the joints' f'' u'^2 share of their acceleration), and a brake planned with the S- of now
@@ -368,7 +392,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     const double end_speed = std::clamp(input.desired.du + input.desired.ddu * brake_time, 0.0, du);
     const double distance = (du * du - end_speed * end_speed) / (2 * decel);
     const BoundsEstimate end = intervals_at(std::clamp(now.x + distance, 0.0, path_->length()), end_speed, 0.0,
-                                            effective_, kBoundsOnly);
+                                            effective_, kBoundsOnly, elsewhere_sample_);
     desired_ddu_min = std::max(desired_ddu_min, std::min(now.ddx, kRestShare * end.bounds.ddx_min));
     decel = -end.bounds.ddx_min;
   }
@@ -380,7 +404,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     desired.ddr += input.desired.dddu * (du - input.desired.du) / decel;
   }
   const double rest_ddu_min = std::min(
-      now.ddx, kRestShare * intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly).bounds.ddx_min);
+      now.ddx,
+      kRestShare * intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly, elsewhere_sample_).bounds.ddx_min);
   // Step 2: the filter follows whichever of u_d, the speed reference and rest at u_f asks for the
   // smallest jerk (the last keeps it from running past the end of the path), tried on copies.
   // Step 3: anticipation. If the state that step leads to lies outside the intervals of that
@@ -411,7 +436,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     }
     if (recovering_ || attempt == kAnticipationSteps) break;
     const filter::State& then = chosen_filter.state();
-    const filter::Bounds there = bounds_at(then, anticipated_, kBoundsOnly).bounds;
+    const filter::Bounds there = bounds_at(then, anticipated_, kBoundsOnly, next_state_sample_).bounds;
     if (inside(then, there)) break;
     // Each narrowing aims at the landing whose own intervals hold it (a fixed point: the bound
     // there moves with where the state lands), solved by secants through the attempts so far.

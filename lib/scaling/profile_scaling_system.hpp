@@ -84,18 +84,30 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // given disturbance.
   void narrow_torque_limits(const Eigen::VectorXd& disturbance, const Eigen::VectorXd& held_back,
                             JointLimits& narrowed) const;
-  // The table's torque at a state in the estimator's form, into point_ and torque_.
-  void torque_at(double u, double du, double ddu);
+  // The path and the table at one u, kept with that u: an evaluation at the same u, bit for
+  // bit, is read back instead of made again (docs/tss.md#online).
+  struct PathSample {
+    explicit PathSample(Eigen::Index dof) : point(dof), torque(dof) {}
+    double u = std::numeric_limits<double>::quiet_NaN();  // NaN: holds none
+    path::PathPoint point;
+    PathTorque torque;
+  };
+  // Makes `into` hold the evaluations at u: swapped in from the sample that holds them, or made.
+  void sample_at(double u, PathSample& into);
+  // The table's torque at a state in the estimator's form, into torque_, with `into` made to
+  // hold u (sample_at).
+  void torque_at(double u, double du, double ddu, PathSample& into);
   // Step 1 at a state: the estimator's intervals with the torque of the table, for the given
   // limits; with kBoundsOnly, R+ is the velocity bound (the high-speed cap is not computed).
   BoundsEstimate intervals_at(double u, double du, double ddu, const JointLimits& limits,
-                              BoundsEstimator::SpeedCap cap);
+                              BoundsEstimator::SpeedCap cap, PathSample& into);
   static constexpr BoundsEstimator::SpeedCap kBoundsOnly = BoundsEstimator::SpeedCap::skip;
   // The estimator's high-speed cap alone at (u, u') [u/s].
   double speed_cap_at(double u, double du, const JointLimits& limits);
   // The intervals of u', u'', u''' at a state, which (2.11) asks it to lie in: intervals_at with
   // R+ the velocity bound (the high-speed cap is in the profile).
-  BoundsEstimate bounds_at(const filter::State& state, const JointLimits& limits, BoundsEstimator::SpeedCap cap);
+  BoundsEstimate bounds_at(const filter::State& state, const JointLimits& limits, BoundsEstimator::SpeedCap cap,
+                           PathSample& into);
   // Step 1 at the filter's current state: bounds_at (kept in at_state_), with S+ also where u''
   // would be back at zero; and the target speed there.
   filter::Bounds bounds_now(const filter::State& now);
@@ -125,8 +137,9 @@ class ProfileScalingSystem final : public path::ParameterSource {
   JointLimits anticipated_;  // effective_ as it will be a period on, with next_disturbance_
   JointLimits last_anticipated_;  // anticipated_ of the period before
   JointLimits last_effective_;     // effective_ of the period before
-  path::PathPoint point_;
-  PathTorque path_torque_;
+  // At the current state (read again by the next period's disturbance update), at the state the
+  // anticipation checked last (the next period's state when that step is taken), and elsewhere.
+  PathSample state_sample_, next_state_sample_, elsewhere_sample_;
   TorqueAlongPath torque_;
   BoundsStatus status_ = BoundsStatus::ok;  // of the last period, reported in next()
   bool recovering_ = false;
