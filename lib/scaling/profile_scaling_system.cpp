@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -16,6 +17,10 @@ namespace {
 // The same u bit for bit (so the same evaluations), and not NaN.
 bool same_u(double a, double b) {
   return !std::isnan(a) && std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
 }
 
 bool inside(const filter::State& s, const filter::Bounds& b) {
@@ -85,6 +90,7 @@ void ProfileScalingSystem::narrow_torque_limits(const Eigen::VectorXd& disturban
 void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
   limits_in_force_ = &limits;
   effective_ = limits;
+  ++effective_version_;
   narrow_torque_limits(held_disturbance_, reserve_.torque, effective_);
   for (Eigen::Index i = 0; i < limits.torque_min.size(); ++i) {
     const double rate = std::min(-limits.torque_rate_min[i], limits.torque_rate_max[i]);
@@ -347,6 +353,10 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     std::swap(last_effective_, effective_);
     effective_ = last_effective_;
     narrow_torque_limits(held_disturbance_, reserve_.torque, effective_);
+    if (!same_bits(effective_.torque_min, last_effective_.torque_min) ||
+        !same_bits(effective_.torque_max, last_effective_.torque_max)) {
+      ++effective_version_;  // (the narrowing moves the torque limits only)
+    }
     std::swap(last_anticipated_, anticipated_);
     anticipated_ = effective_;
     anticipated_held_back_ = reserve_.torque + surprise_;
@@ -403,9 +413,11 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   if (now.x < input.desired.u && du > input.desired.du && input.desired.dddu < 0) {
     desired.ddr += input.desired.dddu * (du - input.desired.du) / decel;
   }
-  const double rest_ddu_min = std::min(
-      now.ddx,
-      kRestShare * intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly, elsewhere_sample_).bounds.ddx_min);
+  if (rest_version_ != effective_version_) {
+    rest_ddu_min_ = intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly, elsewhere_sample_).bounds.ddx_min;
+    rest_version_ = effective_version_;
+  }
+  const double rest_ddu_min = std::min(now.ddx, kRestShare * rest_ddu_min_);
   // Step 2: the filter follows whichever of u_d, the speed reference and rest at u_f asks for the
   // smallest jerk (the last keeps it from running past the end of the path), tried on copies.
   // Step 3: anticipation. If the state that step leads to lies outside the intervals of that

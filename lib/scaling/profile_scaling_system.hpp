@@ -31,6 +31,7 @@
 //
 // Pure computation: the dynamics come through DynamicsModel, so no MuJoCo here.
 
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <utility>
@@ -133,6 +134,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   BoundsEstimator estimator_;
   const JointLimits* limits_in_force_ = nullptr;
   JointLimits effective_;  // limits in force less the reserve
+  std::uint64_t effective_version_ = 0;  // counts the changes of effective_, bit for bit
   JointLimits planned_;    // effective_ when the profile was made
   JointLimits anticipated_;  // effective_ as it will be a period on, with next_disturbance_
   JointLimits last_anticipated_;  // anticipated_ of the period before
@@ -154,6 +156,10 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr double kBrakeShare = 0.8;
   // Share of S- at rest at u_f that the stop at u_f is planned with.
   static constexpr double kRestShare = 0.98;
+  // S- at rest at u_f, a function of effective_ alone: made for effective_version_ rest_version_
+  // (0: not made).
+  double rest_ddu_min_ = 0;
+  std::uint64_t rest_version_ = 0;
   // Estimates of where a brake onto u_d ends, each with the S- the one before found there.
   static constexpr int kBrakeEndPasses = 3;
   // Times step 2 is made again with narrowed bounds (step 3).
