@@ -350,15 +350,18 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
       surprise_[i] = std::max(miss, surprise_[i] * surprise_decay_);
       next_disturbance_[i] = 2 * held_disturbance_[i] - held_before;
     }
-    std::swap(last_effective_, effective_);
-    effective_ = last_effective_;
+    // effective_, anticipated_ and the last period's differ in their torque limits only (plan()
+    // made them equal; the narrowing moves nothing else, and writes them whole): the last
+    // period's torque limits are swapped out, not the whole limits copied.
+    effective_.torque_min.swap(last_effective_.torque_min);
+    effective_.torque_max.swap(last_effective_.torque_max);
     narrow_torque_limits(held_disturbance_, reserve_.torque, effective_);
     if (!same_bits(effective_.torque_min, last_effective_.torque_min) ||
         !same_bits(effective_.torque_max, last_effective_.torque_max)) {
-      ++effective_version_;  // (the narrowing moves the torque limits only)
+      ++effective_version_;
     }
-    std::swap(last_anticipated_, anticipated_);
-    anticipated_ = effective_;
+    anticipated_.torque_min.swap(last_anticipated_.torque_min);
+    anticipated_.torque_max.swap(last_anticipated_.torque_max);
     anticipated_held_back_ = reserve_.torque + surprise_;
     narrow_torque_limits(next_disturbance_, anticipated_held_back_, anticipated_);
     // The profile assumed the disturbance of when it was made, for the rest of the path: made
