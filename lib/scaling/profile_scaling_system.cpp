@@ -391,12 +391,12 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
                 inside(now, bounds_at(now, last_effective_, kBoundsOnly, state_sample_).bounds) ||
                 inside(now, bounds_at(now, planned_, kBoundsOnly, state_sample_).bounds));
 
-  // Toward u_d, S- as it will be where a brake onto u_d ends: S- tightens as the speed falls
-  // (the joints' f'' u'^2 share of their acceleration), and a brake planned with the S- of now
-  // runs past u_d. Toward rest at u_f, kRestShare of S- at rest there: the landing on u_f then
+  // Toward u_d, kRestShare of S- as it will be where a brake onto u_d ends: S- tightens as the
+  // speed falls (the joints' f'' u'^2 share of their acceleration), and a brake planned with the
+  // S- of now runs past u_d. Toward rest at u_f, kRestShare of S- at rest there: the landing then
   // keeps room for the anticipation's narrowing on its last samples. Never past the current u'',
-  // so a brake under way goes on.
-  // Where the brake ends depends on the S- it brakes with: estimated again with the S- found there.
+  // so a brake under way goes on. Where the brake ends depends on the S- it brakes with: estimated
+  // again with the S- found there.
   double desired_ddu_min = bounds.ddx_min;
   const double du = std::max(now.dx, 0.0);
   double decel = -bounds.ddx_min;
