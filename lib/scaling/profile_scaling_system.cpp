@@ -391,9 +391,9 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
                 inside(now, bounds_at(now, last_effective_, kBoundsOnly, state_sample_).bounds) ||
                 inside(now, bounds_at(now, planned_, kBoundsOnly, state_sample_).bounds));
 
-  // Toward u_d, kRestShare of S- as it will be where a brake onto u_d ends: S- tightens as the
+  // Toward u_d, kBrakeEndShare of S- as it will be where a brake onto u_d ends: S- tightens as the
   // speed falls (the joints' f'' u'^2 share of their acceleration), and a brake planned with the
-  // S- of now runs past u_d. Toward rest at u_f, kRestShare of S- at rest there: the landing then
+  // S- of now runs past u_d. Toward rest at u_f, kBrakeEndShare of S- at rest there: the landing then
   // keeps room for the anticipation's narrowing on its last samples. Never past the current u'',
   // so a brake under way goes on. Where the brake ends depends on the S- it brakes with: estimated
   // again with the S- found there.
@@ -406,7 +406,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     const double distance = (du * du - end_speed * end_speed) / (2 * decel);
     const BoundsEstimate end = intervals_at(std::clamp(now.x + distance, 0.0, path_->length()), end_speed, 0.0,
                                             effective_, kBoundsOnly, elsewhere_sample_);
-    desired_ddu_min = std::max(desired_ddu_min, std::min(now.ddx, kRestShare * end.bounds.ddx_min));
+    desired_ddu_min = std::max(desired_ddu_min, std::min(now.ddx, kBrakeEndShare * end.bounds.ddx_min));
     decel = -end.bounds.ddx_min;
   }
   // The filter lands on a reference it takes for a parabola; u_d's acceleration falling meanwhile
@@ -420,7 +420,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     rest_ddu_min_ = intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly, elsewhere_sample_).bounds.ddx_min;
     rest_version_ = effective_version_;
   }
-  const double rest_ddu_min = std::min(now.ddx, kRestShare * rest_ddu_min_);
+  const double rest_ddu_min = std::min(now.ddx, kBrakeEndShare * rest_ddu_min_);
   // Step 2: the filter follows whichever of u_d, the speed reference and rest at u_f asks for the
   // smallest jerk (the last keeps it from running past the end of the path), tried on copies.
   // Step 3: anticipation. If the state that step leads to lies outside the intervals of that

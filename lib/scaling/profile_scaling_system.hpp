@@ -155,7 +155,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // Share of the current S-, U- that the brake in the target speed assumes.
   static constexpr double kBrakeShare = 0.8;
   // Share of S- (at rest at u_f, or where a brake onto u_d ends) that those brakes are planned with.
-  static constexpr double kRestShare = 0.98;
+  static constexpr double kBrakeEndShare = 0.98;
   // S- at rest at u_f, a function of effective_ alone: made for effective_version_ rest_version_
   // (0: not made).
   double rest_ddu_min_ = 0;

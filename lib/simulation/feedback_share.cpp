@@ -1,11 +1,11 @@
 #include "simulation/feedback_share.hpp"
 
 #include <algorithm>
-#include <cstdio>
 
 #include "control/inverse_dynamics_controller.hpp"
 #include "estimation/joint_state_estimator.hpp"
 #include "sensor/position_sensor.hpp"
+#include "simulation/note_text.hpp"
 
 namespace tss::simulation {
 
@@ -43,24 +43,19 @@ FeedbackShare feedback_reserve(const FeedbackShare& share) { return {1.2 * share
 std::vector<std::string> feedback_share_notes(const scenario::ManipulatorScenario& s, const FeedbackShare& share) {
   const scaling::JointLimits& limits = s.limits.at(0);
   std::vector<std::string> notes;
-  const auto number = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4g", v);
-    return std::string(text);
-  };
   for (Eigen::Index i = 0; i < s.dof(); ++i) {
     const std::string joint = "joint " + std::to_string(i + 1);
     const double half_range = (limits.torque_max[i] - limits.torque_min[i]) / 2;
     const double rate = std::min(-limits.torque_rate_min[i], limits.torque_rate_max[i]);
     if (share.torque[i] > half_range) {
-      notes.push_back(joint + ": the feedback of the sensor noise alone (at rest) reaches " + number(share.torque[i]) +
-                      " N m, more than half its torque range (" + number(half_range) +
-                      " N m); the torque limit cannot be held: lower the gains or the noise");
+      notes.push_back(joint + ": the feedback of the sensor noise alone (at rest) reaches " +
+                      note_number(share.torque[i]) + " N m, more than half its torque range (" +
+                      note_number(half_range) + " N m); the torque limit cannot be held: lower the gains or the noise");
     }
     if (share.torque_rate[i] > rate) {
       notes.push_back(joint + ": the feedback of the sensor noise alone (at rest) reaches " +
-                      number(share.torque_rate[i]) + " N m/s, more than its torque-rate limit (" + number(rate) +
-                      " N m/s); that limit cannot be held: lower the gains or the noise");
+                      note_number(share.torque_rate[i]) + " N m/s, more than its torque-rate limit (" +
+                      note_number(rate) + " N m/s); that limit cannot be held: lower the gains or the noise");
     }
   }
   return notes;

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "control/inverse_dynamics_controller.hpp"
+#include "simulation/note_text.hpp"
 
 namespace tss::simulation {
 
@@ -30,11 +30,6 @@ std::vector<std::string> holding_torque_notes(const scenario::ManipulatorScenari
   Eigen::VectorXd tau(n);
   std::vector<bool> noted(static_cast<std::size_t>(n), false);
   std::vector<std::string> notes;
-  const auto number = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4g", v);
-    return std::string(text);
-  };
   for (int k = 0; k <= samples; ++k) {
     const double u = s.path->length() * k / samples;
     s.path->evaluate(u, point);
@@ -44,9 +39,10 @@ std::vector<std::string> holding_torque_notes(const scenario::ManipulatorScenari
       const auto joint = static_cast<std::size_t>(i);
       if (noted[joint] || (tau[i] >= lower[i] && tau[i] <= upper[i])) continue;
       noted[joint] = true;
-      notes.push_back("joint " + std::to_string(i + 1) + ": holding the arm at rest at u = " + number(u) + " needs " +
-                      number(tau[i]) + " N m, outside the torque range the TSS keeps [" + number(lower[i]) + ", " +
-                      number(upper[i]) + "] (limits at t = 0 less the feedback reserve" +
+      notes.push_back("joint " + std::to_string(i + 1) + ": holding the arm at rest at u = " + note_number(u) +
+                      " needs " + note_number(tau[i]) + " N m, outside the torque range the TSS keeps [" +
+                      note_number(lower[i]) + ", " + note_number(upper[i]) +
+                      "] (limits at t = 0 less the feedback reserve" +
                       (with_margin ? " and the profile margin" : "") +
                       "): a scaled run stops before it");
     }
