@@ -40,4 +40,11 @@ constexpr Reference advance(const Reference& ref, double T) {
   return {ref.r + T * ref.dr + T * T / 2 * ref.ddr, ref.dr + T * ref.ddr, ref.ddr};
 }
 
+// The parabola that the state reaches in one period with `jerk`: the state advanced by that step,
+// taken back one period along a parabola. Handed to a filter as its reference, it commands that
+// jerk (the one-sample landing is the fastest there is), within the bounds the filter keeps.
+constexpr Reference one_step_reference(const State& s, double jerk, double T) {
+  return {s.x + T * T * T / 6 * jerk, s.dx - T * T / 2 * jerk, s.ddx + T * jerk};
+}
+
 }  // namespace tss::filter

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -203,6 +204,44 @@ TEST(FilterProperties, BoundChangesMidTransient) {
 // A reference the bounds make unreachable (a ramp faster than R+ or R-): the filter follows
 // as closely as the bounds allow, never exceeds them, settles on the velocity bound, and does
 // not chatter.
+// one_step_reference (types.hpp) commands a jerk: from a state well inside its bounds the filter
+// lands on it in one sample with that jerk, then rests on it. 100k seeded cases.
+TEST(FilterProperties, OneStepReferenceCommandsItsJerk) {
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int wrong_jerk = 0, not_resting = 0, landed = 0, rested = 0;
+  for (int i = 0; i < 100000; ++i) {
+    Bounds b;
+    b.dx_max = 0.1 + 10 * unit(rng), b.dx_min = -(0.1 + 10 * unit(rng));
+    b.ddx_max = 1 + 100 * unit(rng), b.ddx_min = -(1 + 100 * unit(rng));
+    b.dddx_max = 10 + 5000 * unit(rng), b.dddx_min = -(10 + 5000 * unit(rng));
+    // Inside the bounds with room to brake at a tenth of the jerk bound.
+    const double ddx = (unit(rng) - 0.5) * std::min(b.ddx_max, -b.ddx_min) / 4;
+    const double room = ddx * ddx / (2 * 0.1 * std::min(b.dddx_max, -b.dddx_min));
+    const double dx = b.dx_min / 4 + room + unit(rng) * (b.dx_max / 4 - b.dx_min / 4 - 2 * room);
+    if (room > (b.dx_max - b.dx_min) / 8) continue;
+    const State start{10 * (unit(rng) - 0.5), dx, ddx};
+    // Small enough that the landing stays within S as well.
+    const double jerk_range = std::min(std::min(b.dddx_max, -b.dddx_min) / 10, std::min(b.ddx_max, -b.ddx_min) / (4 * kT));
+    const double jerk = (unit(rng) - 0.5) * jerk_range;
+    Reference ref = one_step_reference(start, jerk, kT);
+    JerkFilter filter(kT, start);
+    const Sample first = filter.step(ref, b);
+    ++landed;
+    if (std::abs(first.jerk - jerk) > 1e-9 * b.dddx_max) ++wrong_jerk;
+    ref = advance(ref, kT);
+    // (It rests on a reference whose parabola is not about to cross a velocity bound.)
+    const double soon = ref.dr + 20 * kT * ref.ddr;
+    if (!viable({ref.r, ref.dr, ref.ddr}, b) || soon > b.dx_max / 2 || soon < b.dx_min / 2) continue;
+    ++rested;
+    if (!testing::on_reference(filter.state(), ref, kTolerance) || filter.step(ref, b).jerk != 0) ++not_resting;
+  }
+  EXPECT_EQ(wrong_jerk, 0);
+  EXPECT_EQ(not_resting, 0);
+  std::printf("one-step references: %d landings, %d rests checked\n", landed, rested);
+  EXPECT_GT(rested, 50000);
+}
+
 TEST(FilterProperties, UnreachableReferenceIsFollowedAtTheBounds) {
   testing::CaseGenerator generator(13);
   int violations = 0, not_at_bound = 0, chattering = 0;
