@@ -73,6 +73,8 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   surprise_.setZero(n);
   anticipated_held_back_ = reserve_.torque;
   surprise_decay_ = std::exp(-sample_time / kSurpriseTime);
+  disturbance_history_.assign(static_cast<std::size_t>(std::max(1.0, std::ceil(kFollowTimeMax / sample_time))),
+                              Eigen::VectorXd::Zero(n));
   adopt_limits(limits_.at(0.0));
 }
 
@@ -85,6 +87,24 @@ void ProfileScalingSystem::narrow_torque_limits(const Eigen::VectorXd& disturban
     narrowed.torque_min[i] = std::min(mid, limits.torque_min[i] + held_back[i] - disturbance[i]);
     narrowed.torque_max[i] = std::max(mid, limits.torque_max[i] - held_back[i] - disturbance[i]);
   }
+}
+
+bool ProfileScalingSystem::inside_before_disturbance(const filter::State& now) {
+  // How long u'' and u' need at the jerk and acceleration bounds to follow the intervals to where
+  // they are now (a period at least).
+  const filter::Bounds& b = at_state_;
+  const double jerk = std::min(-b.dddx_min, b.dddx_max);
+  const double acceleration_gap = std::max({now.ddx - b.ddx_max, b.ddx_min - now.ddx, 0.0});
+  const double speed_gap = std::max(now.dx - b.dx_max, 0.0);
+  const double follow = filter_.sample_time() + acceleration_gap / jerk + speed_gap / std::max(-b.ddx_min, 1e-9);
+  const auto periods = static_cast<std::size_t>(std::ceil(follow / filter_.sample_time()));
+  const std::size_t back = std::min(periods, history_count_);
+  const std::size_t size = disturbance_history_.size();
+  for (std::size_t k = 1; k <= back; ++k) {
+    narrow_torque_limits(disturbance_history_[(history_next_ + size - k) % size], reserve_.torque, lookback_);
+    if (inside(now, bounds_at(now, lookback_, kBoundsOnly, state_sample_).bounds)) return true;
+  }
+  return false;
 }
 
 void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
@@ -107,6 +127,7 @@ void ProfileScalingSystem::plan() {
   anticipated_ = effective_;
   last_anticipated_ = effective_;
   last_effective_ = effective_;
+  lookback_ = effective_;
   next_disturbance_ = held_disturbance_;
   // u never goes back, so the nodes behind the current one are not read again: the pass stops
   // there (a re-made profile costs the rest of the path, not all of it).
@@ -260,14 +281,22 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   const double near = std::clamp(1 - std::abs(now.dx - target_speed_) / (0.1 * target_speed_ + 1e-9), 0.0, 1.0);
   const double ddr = near * std::clamp(target_ddu_now_, 0.5 * bounds.ddx_min, 0.5 * bounds.ddx_max);
   const filter::StopLimits limits{bounds.dddx_max, -bounds.dddx_min, bounds.ddx_max - ddr, ddr - bounds.ddx_min};
-  // Within a band about the target the state itself is the reference (the filter holds its u''
-  // with zero jerk): re-landing every period on a reference that curves would flip the jerk's
-  // sign sample after sample; outside the band the filter lands back on the target.
+  // Within a band about the target the reference commands a jerk (filter::one_step_reference)
+  // that steers u' to the middle of the band and u'' to the ramp's, with time constant
+  // kBandSteerTime, and none below kBandDeadJerk of U+: re-landing on a reference that curves, or
+  // holding u'' until the state left the band and then landing, flipped the jerk's sign twice per
+  // landing (puma560-torque2x 80.9 sign changes per second, 53.9 with the steering). Outside the
+  // band the filter lands back on the target.
   const double speed_band = kBand * std::max(target_speed_, 0.1);
   const double acceleration_band = kBand * 10 * (bounds.ddx_max - bounds.ddx_min) / 2;
   // (Below the target only: the target is the most the path allows.)
   if (now.dx <= target_speed_ && now.dx >= target_speed_ - speed_band && std::abs(now.ddx - ddr) <= acceleration_band) {
-    return {now.x, now.dx, now.ddx};
+    constexpr double tau = kBandSteerTime;
+    const double speed_error = now.dx - (target_speed_ - speed_band / 2);
+    double jerk = std::clamp(-2 / tau * (now.ddx - ddr) - speed_error / (tau * tau), 0.5 * bounds.dddx_min,
+                             0.5 * bounds.dddx_max);
+    if (std::abs(jerk) < kBandDeadJerk * bounds.dddx_max) jerk = 0;
+    return filter::one_step_reference(now, jerk, T);
   }
   const filter::Stop stop = filter::fastest_stop(now.dx - target_speed_, now.ddx - ddr, limits, T);
   return {now.x + stop.offset, target_speed_, ddr};
@@ -299,9 +328,15 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   // The target of the speed reference (next()): the speed the path allows from here. The node
   // targets assume a brake that starts at u'' = 0; from a positive u'' the speed still rises by
   // ddu^2 / (2 j) over the distance du ddu / j while u'' is brought to zero at j.
+  //
+  // That u'' is an envelope of the state's, falling at most at kRiseFall of the release jerk: the
+  // filter riding its braking surface onto the target brings u'' down faster, and a target that
+  // rose with it at once moved the surface by more than the step's jerk, which flipped its sign
+  // every few samples (puma560-cyclic 99.8 sign changes per second, 38.9 with the envelope).
   const double release_jerk = -kBrakeShare * bounds.dddx_min;
-  const double rise = ddu > 0 ? ddu * ddu / (2 * release_jerk) : 0.0;
-  const double release_distance = ddu > 0 ? du * ddu / release_jerk : 0.0;
+  rise_acceleration_ = std::max(std::max(ddu, 0.0), rise_acceleration_ - kRiseFall * release_jerk * filter_.sample_time());
+  const double rise = rise_acceleration_ * rise_acceleration_ / (2 * release_jerk);
+  const double release_distance = du * rise_acceleration_ / release_jerk;
   const auto [speed, acceleration] = target_at(u);
   const double after_release = target_at(std::min(path_->length(), u + release_distance)).first - rise;
   target_speed_ = std::min({estimate.velocity_bound, estimate.speed_cap, speed, std::max(0.0, after_release)});
@@ -360,6 +395,9 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
         !same_bits(effective_.torque_max, last_effective_.torque_max)) {
       ++effective_version_;
     }
+    disturbance_history_[history_next_] = held_disturbance_;
+    history_next_ = (history_next_ + 1) % disturbance_history_.size();
+    history_count_ = std::min(history_count_ + 1, disturbance_history_.size());
     anticipated_.torque_min.swap(last_anticipated_.torque_min);
     anticipated_.torque_max.swap(last_anticipated_.torque_max);
     anticipated_held_back_ = reserve_.torque + surprise_;
@@ -383,13 +421,15 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   const BoundsStatus status = status_;
   recovering_ = recovering_ && !inside(now, at_state_);
   // Outside its intervals, but inside them with the disturbance the last period's anticipation
-  // assumed, the one measured up to then or the one the profile was made with: what was measured
-  // since moved them past the state (a joint held by stiction, say). A declared recovery too,
-  // until the state is inside again.
+  // assumed, the one measured up to then, the one the profile was made with, or one measured
+  // within the time u'' and u' need to follow the intervals to where they are now: what was
+  // measured since moved them past the state faster than the jerk bound lets the state follow
+  // (a joint held by stiction, say). A declared recovery too, until the state is inside again.
   disturbed_ = !recovering_ && !inside(now, at_state_) &&
                (disturbed_ || inside(now, bounds_at(now, last_anticipated_, kBoundsOnly, state_sample_).bounds) ||
                 inside(now, bounds_at(now, last_effective_, kBoundsOnly, state_sample_).bounds) ||
-                inside(now, bounds_at(now, planned_, kBoundsOnly, state_sample_).bounds));
+                inside(now, bounds_at(now, planned_, kBoundsOnly, state_sample_).bounds) ||
+                inside_before_disturbance(now));
 
   // Toward u_d, kBrakeEndShare of S- as it will be where a brake onto u_d ends: S- tightens as the
   // speed falls (the joints' f'' u'^2 share of their acceleration), and a brake planned with the

@@ -83,6 +83,9 @@ class ProfileScalingSystem final : public path::ParameterSource {
   void plan();
   // narrowed's torque range: the limits in force less held_back on each side, shifted by the
   // given disturbance.
+  // Whether the state would lie inside its intervals with a disturbance measured within the time
+  // the jerk bound needs to bring it there (BoundsStatus::disturbed).
+  bool inside_before_disturbance(const filter::State& now);
   void narrow_torque_limits(const Eigen::VectorXd& disturbance, const Eigen::VectorXd& held_back,
                             JointLimits& narrowed) const;
   // The path and the table at one u, kept with that u: an evaluation at the same u, bit for
@@ -146,8 +149,17 @@ class ProfileScalingSystem final : public path::ParameterSource {
   BoundsStatus status_ = BoundsStatus::ok;  // of the last period, reported in next()
   bool recovering_ = false;
   bool disturbed_ = false;  // BoundsStatus::disturbed, until the state is inside again
+  // held_disturbance_ of the last periods, newest at history_next_ - 1, over kFollowTimeMax [N m];
+  // lookback_: effective_ narrowed by one of them instead.
+  std::vector<Eigen::VectorXd> disturbance_history_;
+  std::size_t history_next_ = 0, history_count_ = 0;
+  JointLimits lookback_;
+  static constexpr double kFollowTimeMax = 0.03;  // [s]
   double target_speed_ = 0;    // of the speed reference [u/s]
   double target_ddu_now_ = 0;  // its acceleration along the path at the current u [u/s^2]
+  // The u'' whose rise the target allows for: an envelope of the state's [u/s^2].
+  double rise_acceleration_ = 0;
+  static constexpr double kRiseFall = 0.5;
   // The speed reference's target on the nodes, u'^2 [u^2/s^2]; kNotMade until made.
   std::vector<double> target_x_;
   static constexpr double kNotMade = std::numeric_limits<double>::quiet_NaN();
@@ -170,6 +182,10 @@ class ProfileScalingSystem final : public path::ParameterSource {
   filter::Bounds at_state_;  // bounds_at the current state, reported with the sample
   // The speed reference's band: this share of the target speed, ten times it of S's half-width.
   static constexpr double kBand = 0.002;
+  // Within it, the time constant of the jerk that steers the state [s], and the share of U+ below
+  // which that jerk is 0.
+  static constexpr double kBandSteerTime = 0.01;
+  static constexpr double kBandDeadJerk = 0.001;
   // Points ahead at which the high-speed cap with the measured disturbance is checked.
   static constexpr int kAheadPoints = 4;
   // The torque the loop commanded beyond the model of the commanded motion (friction, model

@@ -5,7 +5,7 @@
 // back, landing exactly on u_f when the run reaches it with 0.5 s to spare, every run at rest
 // short of u_f explained by a holding-torque note on its path, and kinematic limits
 // within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured). Asserted as measured: u
-// ahead of u_d by at most 0.02 (0.0136; the target is 1e-9 of u_f), samples outside the reported bounds (2.11) that the TSS
+// ahead of u_d by at most 0.02 (0.0146; the target is 1e-9 of u_f), samples outside the reported bounds (2.11) that the TSS
 // did not declare (kUndeclaredSamples). Torque excess and the jerk's sign changes are printed.
 
 #include <algorithm>
@@ -29,10 +29,9 @@ namespace tss::scaling {
 namespace {
 
 constexpr int kCasesPerArm = 70;
-// Samples outside the reported bounds that the TSS did not declare, over an arm's 70 runs: where
-// a joint's torque range closes faster than u'' can follow at the jerk bound (measured: planar2
-// 0, PUMA 560 24 in 5 runs, iiwa 7 6 in 5 runs; the target is 0).
-constexpr long kUndeclaredSamples = 30;
+// Samples outside the reported bounds that the TSS did not declare, over an arm's 70 runs
+// (measured: planar2 0, PUMA 560 1, iiwa 7 2; the target is 0).
+constexpr long kUndeclaredSamples = 5;
 
 struct Worst {
   double kinematic = 0, torque = 0, lead = 0;
