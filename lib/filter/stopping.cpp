@@ -141,11 +141,12 @@ double hold_samples(double d, double y, double inv_y) {
 
 // Fastest stop of a positive motion from (v, a): braking at -jd, acceleration floor -room.
 // kShortcuts (fastest_stop with StopConstants, the filter's Decision::fast): the same stop, bit
-// for bit, by two shortcuts (docs/filter.md#fast-path): the hold's sample count from a product
-// (hold_samples), and without a hold the final arc's whole part guessed from the acceleration
-// (braking_acceleration uses a guess only if found right).
+// for bit, by three shortcuts (docs/filter.md#fast-path): the first phase corrected from the
+// caller's guess of its sample count when that is the estimate (first_phase_guess >= 1), the
+// hold's sample count from a product (hold_samples), and without a hold the final arc's whole
+// part guessed from the acceleration (braking_acceleration uses a guess only if found right).
 template <bool kShortcuts>
-Stop stop_positive(double v, double a, double room, const StopConstants::Direction& k) {
+Stop stop_positive(double v, double a, double room, const StopConstants::Direction& k, double first_phase_guess) {
   const double jd = k.jd, T = k.T;
   const double floor_a = -std::max(room, -a);  // a state beyond the floor holds where it is
   const double inv_hold_step = kShortcuts ? 1 / (-floor_a * T) : 0;  // off the path of the hold
@@ -154,12 +155,23 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
   // Phase 1 length. Riding the hold or the final arc it is 0 (one test); otherwise start from
   // the estimate and correct it by whole samples: the predicate is monotone (true, then false),
   // and the estimate is within a few samples.
+  const auto corrected = [&](double n) {
+    for (int j = 0; j < precision::max_sample_corrections && full_brake(n, v, a, floor_a, k); ++j) n += 1;
+    for (int j = 0; j < precision::max_sample_corrections && n > 1 && !full_brake(n - 1, v, a, floor_a, k); ++j) {
+      n -= 1;
+    }
+    return n;
+  };
   double n1 = 0;
   if (full_brake(0, v, a, floor_a, k)) {
-    n1 = first_phase_estimate(v, a, floor_a, k);
-    for (int j = 0; j < precision::max_sample_corrections && full_brake(n1, v, a, floor_a, k); ++j) n1 += 1;
-    for (int j = 0; j < precision::max_sample_corrections && n1 > 1 && !full_brake(n1 - 1, v, a, floor_a, k); ++j) {
-      n1 -= 1;
+    const double estimate = first_phase_estimate(v, a, floor_a, k);
+    if (kShortcuts && first_phase_guess >= 1) {
+      // The same corrections from the same start when the guess is the estimate, and the rest of
+      // the stop need not wait for the estimate's square root.
+      n1 = corrected(first_phase_guess);
+      if (!(first_phase_guess == estimate)) n1 = corrected(estimate);
+    } else {
+      n1 = corrected(estimate);
     }
   }
   Motion s = hold_jerk({0, v, a}, -jd, n1, T);
@@ -200,7 +212,7 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
   const double first = n1 > 0 ? -jd : (n2 >= 0 ? (floor_a - a) * inv_T : arc_jerk);
   // The final arc starts at s = m + beta of braking_acceleration (unless the floor binds), to
   // rounding: its floor is mostly m.
-  return {s.e + final_arc(-arc_a * inv_ju_T, k.arc_scale_T, arc_m), first, n1 + n2 + 2 - arc_a * inv_ju_T};
+  return {s.e + final_arc(-arc_a * inv_ju_T, k.arc_scale_T, arc_m), first, n1 + n2 + 2 - arc_a * inv_ju_T, n1};
 }
 
 StopConstants::Direction direction(double jd, double ju, double T) {
@@ -334,25 +346,26 @@ bool positive_motion(double de, double dde, double T, double up_T, double up_T2,
 
 }  // namespace
 
-Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& k) {
+Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& k,
+                  double first_phase_guess) {
   // jerk_up T is negative.jd_T, jerk_up T^2 positive.arc_scale, and the other way round for
   // jerk_down.
   if (positive_motion(de, dde, k.positive.T, k.negative.jd_T, k.positive.arc_scale, k.positive.jd_T,
                       k.negative.arc_scale)) {
-    return stop_positive<true>(de, dde, room_down, k.positive);
+    return stop_positive<true>(de, dde, room_down, k.positive, first_phase_guess);
   }
-  const Stop mirrored = stop_positive<true>(-de, -dde, room_up, k.negative);
-  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples};
+  const Stop mirrored = stop_positive<true>(-de, -dde, room_up, k.negative, first_phase_guess);
+  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples, mirrored.first_phase};
 }
 
 Stop fastest_stop(double de, double dde, const StopLimits& limits, double T) {
   // The constants of the direction the motion takes only.
   const double up = limits.jerk_up, down = limits.jerk_down;
   if (positive_motion(de, dde, T, up * T, up * T * T, down * T, down * T * T)) {
-    return stop_positive<false>(de, dde, limits.room_down, direction(down, up, T));
+    return stop_positive<false>(de, dde, limits.room_down, direction(down, up, T), 0);
   }
-  const Stop mirrored = stop_positive<false>(-de, -dde, limits.room_up, direction(up, down, T));
-  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples};
+  const Stop mirrored = stop_positive<false>(-de, -dde, limits.room_up, direction(up, down, T), 0);
+  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples, mirrored.first_phase};
 }
 
 // fastest_stop's branches: the offset of a positive motion is stop_positive's, of a negative one

@@ -28,6 +28,7 @@ struct Stop {
   double offset = 0;      // displacement of e until (de, dde) = (0, 0)
   double first_jerk = 0;  // the stop's jerk for the coming sample
   double samples = 0;     // its duration, in samples (the last one partial)
+  double first_phase = 0; // samples of its first phase (full brakes toward the floor), 0 if none
 };
 
 // The fastest stop from (de, dde), sample time T > 0.
@@ -55,8 +56,10 @@ struct StopConstants {
 
 // fastest_stop(de, dde, {jerk_up, jerk_down, room_up, room_down}, T) with the constants of
 // (jerk_up, jerk_down, T), bit for bit, by the shortcuts of docs/filter.md#fast-path (the
-// overload above takes none: the tests compare the two).
-Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& constants);
+// overload above takes none: the tests compare the two). first_phase_guess: any value, a guess
+// of the stop's first_phase (riding the braking surface, the last stop's less one); below 1 none.
+Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& constants,
+                  double first_phase_guess);
 
 // Bounds on fastest_stop(de, dde, room_up, room_down, constants).offset from a few operations,
 // without the stop (docs/filter.md#fast-path): at most the upper, at least the lower, each

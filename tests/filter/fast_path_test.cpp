@@ -195,7 +195,7 @@ TEST(FilterFastPath, StopOffsetBoundsHoldOnRandomStops) {
     if (i % 89 == 0) dde = specials[(i / 7) % 7];
     if (i % 13 == 0) limits.jerk_down = limits.jerk_up;
     const StopConstants constants(limits.jerk_up, limits.jerk_down, T);
-    const double offset = fastest_stop(de, dde, limits.room_up, limits.room_down, constants).offset;
+    const double offset = fastest_stop(de, dde, limits.room_up, limits.room_down, constants, 0).offset;
     const double upper = stop_offset_upper_bound(de, dde, limits.room_up, limits.room_down, constants);
     const double lower = stop_offset_lower_bound(de, dde, limits.room_up, limits.room_down, constants);
     if (!(lower <= offset && offset <= upper) || !same(offset, fastest_stop(de, dde, limits, T).offset)) {
@@ -216,6 +216,40 @@ TEST(FilterFastPath, StopOffsetBoundsHoldOnRandomStops) {
   EXPECT_EQ(outside, 0);
   EXPECT_GT(bounded, count / 2);
   EXPECT_GT(tight, count / 20);
+}
+
+// The stop is the same, bit for bit, whatever the guess of its first phase: right, a few samples
+// off, far off (beyond max_sample_corrections), none, or not a number.
+TEST(FilterFastPath, StopIsTheSameWhateverTheFirstPhaseGuess) {
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
+  const auto sign = [&] { return unit(rng) < 0.5 ? -1.0 : 1.0; };
+  const long count = 300000;
+  long differing = 0, with_first_phase = 0;
+  for (long i = 0; i < count; ++i) {
+    const double T = i % 2 == 0 ? 1e-3 : log_uniform(1e-4, 1e-1);
+    const StopLimits limits{log_uniform(1, 100), log_uniform(1, 100), log_uniform(0.1, 20), log_uniform(0.1, 20)};
+    const double de = sign() * log_uniform(1e-6, 10), dde = sign() * log_uniform(1e-6, 20);
+    const Stop plain = fastest_stop(de, dde, limits, T);
+    if (plain.first_phase > 0) ++with_first_phase;
+    const StopConstants constants(limits.jerk_up, limits.jerk_down, T);
+    const double off = std::floor(log_uniform(1, 40));
+    for (const double guess : {plain.first_phase, plain.first_phase - 1, plain.first_phase + 1, plain.first_phase - off,
+                               plain.first_phase + off, 1.0, 0.0, std::nan("")}) {
+      const Stop s = fastest_stop(de, dde, limits.room_up, limits.room_down, constants, guess);
+      if (!same(s.offset, plain.offset) || !same(s.first_jerk, plain.first_jerk) || !same(s.samples, plain.samples) ||
+          !same(s.first_phase, plain.first_phase)) {
+        if (++differing <= 5) {
+          std::printf("differ: de %.17g dde %.17g T %.17g guess %.17g: offset %.17g vs %.17g\n", de, dde, T, guess,
+                      s.offset, plain.offset);
+        }
+      }
+    }
+  }
+  std::printf("%ld stops, %ld with a first phase, %ld differing\n", count, with_first_phase, differing);
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(with_first_phase, count / 10);
 }
 
 // step() allocates nothing, on either decision, through transients, cruise, rest and resets.
