@@ -195,9 +195,8 @@ const Stop& JerkFilter::cached_stop(double de, double dde, const StopLimits& lim
       // Made at the second stop under these bounds: bounds that change every sample (the TSS's)
       // would pay for both directions and use one.
       if (m.stops == 1) m.stop = StopConstants(m.bounds.dddx_max, -m.bounds.dddx_min, T_);
-      // Riding the braking surface, the last stop was this state's predecessor's: one full brake
-      // fewer.
-      stop = fastest_stop(de, dde, limits.room_up, limits.room_down, m.stop, q.stop.first_phase - 1);
+      // Riding the braking surface, the last stop was from the state one sample before.
+      stop = fastest_stop(de, dde, limits.room_up, limits.room_down, m.stop, q.stop);
     } else {
       stop = fastest_stop(de, dde, limits, T_);
     }
@@ -214,6 +213,7 @@ const Stop& JerkFilter::cached_stop(double de, double dde, const StopLimits& lim
     q.stop.first_jerk = stop.first_jerk;
     q.stop.samples = stop.samples;
     q.stop.first_phase = stop.first_phase;
+    q.stop.hold = stop.hold;
     q.valid = true;
   }
   return q.stop;

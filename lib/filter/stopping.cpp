@@ -128,12 +128,14 @@ double peak_deceleration(double p, double floor_a) {
 // (docs/filter.md#fast-path): q = d inv_y and the rounded quotient are each within 2 eps q of
 // d / y, so when q is farther than 2^-48 (q + 1) from every whole number both have the floor of q
 // (q - m and m + 1 - q are exact for q >= 1; for q < 1, 1 - q is within eps / 2); otherwise, and
-// for a q too large or not a number, the quotient is taken.
-double hold_samples(double d, double y, double inv_y) {
+// for a q too large or not a number, the quotient is taken. guess: any value; when the same test
+// finds guess - 1 the floor of q, guess is the answer without the floor's latency.
+double hold_samples(double d, double y, double inv_y, double guess) {
   const double q = d * inv_y;
   if (q < 0x1p40) {
-    const double m = exact_floor(q);
     const double margin = 0x1p-48 * (q + 1);
+    if (guess >= 1 && q - (guess - 1) > margin && guess - q > margin) return guess;
+    const double m = exact_floor(q);
     if (q - m > margin && m + 1 - q > margin) return m + 1;
   }
   return exact_floor(d / y) + 1;
@@ -143,10 +145,12 @@ double hold_samples(double d, double y, double inv_y) {
 // kShortcuts (fastest_stop with StopConstants, the filter's Decision::fast): the same stop, bit
 // for bit, by three shortcuts (docs/filter.md#fast-path): the first phase corrected from the
 // caller's guess of its sample count when that is the estimate (first_phase_guess >= 1), the
-// hold's sample count from a product (hold_samples), and without a hold the final arc's whole
-// part guessed from the acceleration (braking_acceleration uses a guess only if found right).
+// hold's sample count from a product (hold_samples, taking hold_guess when found right), and
+// without a hold the final arc's whole part guessed from the acceleration (braking_acceleration
+// uses a guess only if found right).
 template <bool kShortcuts>
-Stop stop_positive(double v, double a, double room, const StopConstants::Direction& k, double first_phase_guess) {
+Stop stop_positive(double v, double a, double room, const StopConstants::Direction& k, double first_phase_guess,
+                   double hold_guess) {
   const double jd = k.jd, T = k.T;
   const double floor_a = -std::max(room, -a);  // a state beyond the floor holds where it is
   const double inv_hold_step = kShortcuts ? 1 / (-floor_a * T) : 0;  // off the path of the hold
@@ -192,7 +196,7 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
     s = hold_jerk(s, floor_jerk, 1, T);
     c = s.v + T * s.a / 2;
     if (kShortcuts) {
-      n2 = c >= hold_room ? hold_samples(c - hold_room, -floor_a * T, inv_hold_step) : 0;
+      n2 = c >= hold_room ? hold_samples(c - hold_room, -floor_a * T, inv_hold_step, hold_guess) : 0;
     } else {
       n2 = c >= hold_room ? exact_floor((c - hold_room) / (-floor_a * T)) + 1 : 0;
     }
@@ -212,7 +216,7 @@ Stop stop_positive(double v, double a, double room, const StopConstants::Directi
   const double first = n1 > 0 ? -jd : (n2 >= 0 ? (floor_a - a) * inv_T : arc_jerk);
   // The final arc starts at s = m + beta of braking_acceleration (unless the floor binds), to
   // rounding: its floor is mostly m.
-  return {s.e + final_arc(-arc_a * inv_ju_T, k.arc_scale_T, arc_m), first, n1 + n2 + 2 - arc_a * inv_ju_T, n1};
+  return {s.e + final_arc(-arc_a * inv_ju_T, k.arc_scale_T, arc_m), first, n1 + n2 + 2 - arc_a * inv_ju_T, n1, n2};
 }
 
 StopConstants::Direction direction(double jd, double ju, double T) {
@@ -346,26 +350,29 @@ bool positive_motion(double de, double dde, double T, double up_T, double up_T2,
 
 }  // namespace
 
-Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& k,
-                  double first_phase_guess) {
+Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& k, const Stop& last) {
+  // One sample after last along the same stop: one full brake fewer, or (without one) one hold
+  // sample fewer.
+  const double first_phase_guess = last.first_phase - 1;
+  const double hold_guess = last.first_phase > 0 ? last.hold : last.hold - 1;
   // jerk_up T is negative.jd_T, jerk_up T^2 positive.arc_scale, and the other way round for
   // jerk_down.
   if (positive_motion(de, dde, k.positive.T, k.negative.jd_T, k.positive.arc_scale, k.positive.jd_T,
                       k.negative.arc_scale)) {
-    return stop_positive<true>(de, dde, room_down, k.positive, first_phase_guess);
+    return stop_positive<true>(de, dde, room_down, k.positive, first_phase_guess, hold_guess);
   }
-  const Stop mirrored = stop_positive<true>(-de, -dde, room_up, k.negative, first_phase_guess);
-  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples, mirrored.first_phase};
+  const Stop mirrored = stop_positive<true>(-de, -dde, room_up, k.negative, first_phase_guess, hold_guess);
+  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples, mirrored.first_phase, mirrored.hold};
 }
 
 Stop fastest_stop(double de, double dde, const StopLimits& limits, double T) {
   // The constants of the direction the motion takes only.
   const double up = limits.jerk_up, down = limits.jerk_down;
   if (positive_motion(de, dde, T, up * T, up * T * T, down * T, down * T * T)) {
-    return stop_positive<false>(de, dde, limits.room_down, direction(down, up, T), 0);
+    return stop_positive<false>(de, dde, limits.room_down, direction(down, up, T), 0, 0);
   }
-  const Stop mirrored = stop_positive<false>(-de, -dde, limits.room_up, direction(up, down, T), 0);
-  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples, mirrored.first_phase};
+  const Stop mirrored = stop_positive<false>(-de, -dde, limits.room_up, direction(up, down, T), 0, 0);
+  return {-mirrored.offset, -mirrored.first_jerk, mirrored.samples, mirrored.first_phase, mirrored.hold};
 }
 
 // fastest_stop's branches: the offset of a positive motion is stop_positive's, of a negative one

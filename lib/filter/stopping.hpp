@@ -29,6 +29,7 @@ struct Stop {
   double first_jerk = 0;  // the stop's jerk for the coming sample
   double samples = 0;     // its duration, in samples (the last one partial)
   double first_phase = 0; // samples of its first phase (full brakes toward the floor), 0 if none
+  double hold = -1;       // samples held on the acceleration floor, -1 if it does not reach it
 };
 
 // The fastest stop from (de, dde), sample time T > 0.
@@ -56,10 +57,11 @@ struct StopConstants {
 
 // fastest_stop(de, dde, {jerk_up, jerk_down, room_up, room_down}, T) with the constants of
 // (jerk_up, jerk_down, T), bit for bit, by the shortcuts of docs/filter.md#fast-path (the
-// overload above takes none: the tests compare the two). first_phase_guess: any value, a guess
-// of the stop's first_phase (riding the braking surface, the last stop's less one); below 1 none.
+// overload above takes none: the tests compare the two). last: any stop, whose sample counts
+// guess this one's as if it were the stop one sample before along the same stop (riding the
+// braking surface, the last sample's); a guess is used only where it is checked.
 Stop fastest_stop(double de, double dde, double room_up, double room_down, const StopConstants& constants,
-                  double first_phase_guess);
+                  const Stop& last);
 
 // Bounds on fastest_stop(de, dde, room_up, room_down, constants).offset from a few operations,
 // without the stop (docs/filter.md#fast-path): at most the upper, at least the lower, each

@@ -195,7 +195,7 @@ TEST(FilterFastPath, StopOffsetBoundsHoldOnRandomStops) {
     if (i % 89 == 0) dde = specials[(i / 7) % 7];
     if (i % 13 == 0) limits.jerk_down = limits.jerk_up;
     const StopConstants constants(limits.jerk_up, limits.jerk_down, T);
-    const double offset = fastest_stop(de, dde, limits.room_up, limits.room_down, constants, 0).offset;
+    const double offset = fastest_stop(de, dde, limits.room_up, limits.room_down, constants, Stop{}).offset;
     const double upper = stop_offset_upper_bound(de, dde, limits.room_up, limits.room_down, constants);
     const double lower = stop_offset_lower_bound(de, dde, limits.room_up, limits.room_down, constants);
     if (!(lower <= offset && offset <= upper) || !same(offset, fastest_stop(de, dde, limits, T).offset)) {
@@ -218,38 +218,49 @@ TEST(FilterFastPath, StopOffsetBoundsHoldOnRandomStops) {
   EXPECT_GT(tight, count / 20);
 }
 
-// The stop is the same, bit for bit, whatever the guess of its first phase: right, a few samples
-// off, far off (beyond max_sample_corrections), none, or not a number.
-TEST(FilterFastPath, StopIsTheSameWhateverTheFirstPhaseGuess) {
+// The stop is the same, bit for bit, whatever the last stop its sample counts are guessed from:
+// one sample before along it (the guesses right), counts a sample off, far off (beyond
+// max_sample_corrections), none, or not numbers.
+TEST(FilterFastPath, StopIsTheSameWhateverTheLastStop) {
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> unit(0, 1);
   const auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
   const auto sign = [&] { return unit(rng) < 0.5 ? -1.0 : 1.0; };
-  const long count = 300000;
-  long differing = 0, with_first_phase = 0;
+  const long count = 200000;
+  long differing = 0, with_first_phase = 0, with_hold = 0;
   for (long i = 0; i < count; ++i) {
     const double T = i % 2 == 0 ? 1e-3 : log_uniform(1e-4, 1e-1);
     const StopLimits limits{log_uniform(1, 100), log_uniform(1, 100), log_uniform(0.1, 20), log_uniform(0.1, 20)};
     const double de = sign() * log_uniform(1e-6, 10), dde = sign() * log_uniform(1e-6, 20);
     const Stop plain = fastest_stop(de, dde, limits, T);
     if (plain.first_phase > 0) ++with_first_phase;
+    if (plain.hold >= 1) ++with_hold;
     const StopConstants constants(limits.jerk_up, limits.jerk_down, T);
     const double off = std::floor(log_uniform(1, 40));
-    for (const double guess : {plain.first_phase, plain.first_phase - 1, plain.first_phase + 1, plain.first_phase - off,
-                               plain.first_phase + off, 1.0, 0.0, std::nan("")}) {
-      const Stop s = fastest_stop(de, dde, limits.room_up, limits.room_down, constants, guess);
-      if (!same(s.offset, plain.offset) || !same(s.first_jerk, plain.first_jerk) || !same(s.samples, plain.samples) ||
-          !same(s.first_phase, plain.first_phase)) {
-        if (++differing <= 5) {
-          std::printf("differ: de %.17g dde %.17g T %.17g guess %.17g: offset %.17g vs %.17g\n", de, dde, T, guess,
-                      s.offset, plain.offset);
+    // last.first_phase - 1 and last.hold (or last.hold - 1 without a first phase) are the guesses.
+    for (const double first_phase : {plain.first_phase + 1, plain.first_phase, plain.first_phase + 2,
+                                     plain.first_phase + 1 - off, plain.first_phase + 1 + off, 0.0, std::nan("")}) {
+      for (const double hold : {plain.hold, plain.hold + 1, plain.hold - 1, plain.hold - off, plain.hold + off, -1.0,
+                                std::nan("")}) {
+        Stop last;
+        last.first_phase = first_phase;
+        last.hold = hold;
+        const Stop s = fastest_stop(de, dde, limits.room_up, limits.room_down, constants, last);
+        if (!same(s.offset, plain.offset) || !same(s.first_jerk, plain.first_jerk) || !same(s.samples, plain.samples) ||
+            !same(s.first_phase, plain.first_phase) || !same(s.hold, plain.hold)) {
+          if (++differing <= 5) {
+            std::printf("differ: de %.17g dde %.17g T %.17g last (%.17g, %.17g): offset %.17g vs %.17g\n", de, dde, T,
+                        first_phase, hold, s.offset, plain.offset);
+          }
         }
       }
     }
   }
-  std::printf("%ld stops, %ld with a first phase, %ld differing\n", count, with_first_phase, differing);
+  std::printf("%ld stops, %ld with a first phase, %ld with a hold, %ld differing\n", count, with_first_phase, with_hold,
+              differing);
   EXPECT_EQ(differing, 0);
   EXPECT_GT(with_first_phase, count / 10);
+  EXPECT_GT(with_hold, count / 10);
 }
 
 // step() allocates nothing, on either decision, through transients, cruise, rest and resets.
