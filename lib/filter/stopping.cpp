@@ -78,10 +78,15 @@ double braking_acceleration(double c, double J, double T, double J_T2, double in
     if (m > 0 && m * (m + 1) / 2 > room) m -= 1;
     return m;
   };
-  double m = guarded(guess);
+  // A right guess is its own guarded value: tested first, so that m does not wait for the guards
+  // (select instructions on room).
+  double m = guess;
   if (!(room < 0x1p40 && is_root_whole_part(m, room))) {
-    const double estimate = c * inv_J_T2;
-    m = guarded(exact_floor((std::sqrt(1 + 8 * (estimate < 0x1p40 ? estimate : room)) - 1) / 2));
+    m = guarded(guess);
+    if (!(room < 0x1p40 && is_root_whole_part(m, room))) {
+      const double estimate = c * inv_J_T2;
+      m = guarded(exact_floor((std::sqrt(1 + 8 * (estimate < 0x1p40 ? estimate : room)) - 1) / 2));
+    }
   }
   const double beta = std::clamp((room - m * (m + 1) / 2) / (m + 1), 0.0, 1.0);
   whole = m;
