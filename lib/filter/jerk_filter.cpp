@@ -293,7 +293,9 @@ double JerkFilter::surface_jerk(const Reference& reference, const Bounds& b) {
   // units per sample, over the whole stop). Correcting that drift on a hold sample (jerk 0)
   // would flip the jerk sign twice; it is left to the next sample with a nonzero jerk, where
   // the correction only changes the jerk's size (or to the transition sample after the hold).
-  const Stop stop = cached_stop(de, dde, limits);
+  // The fields it reads, not a copy of the Stop: the wider moves of a copy would read back the
+  // memo's fields just stored (see cached_stop).
+  const Stop& stop = cached_stop(de, dde, limits);
   const double sigma = e + stop.offset;
   const double jerk_resolution = precision::zero_jerk_relative * (b.dddx_max - b.dddx_min);
   const bool riding = side_ == SurfaceSide::on && std::abs(stop.first_jerk) <= jerk_resolution &&
@@ -342,7 +344,14 @@ JerkInterval JerkFilter::viable_state_interval(const Bounds& b) {
   AccelerationMemo& m = state_acceleration_;
   if (!(m.valid && same(m.part.ddx, state_.ddx))) {
     // Field by field (see cached_stop).
-    m.part = viable_acceleration(state_.ddx, b, T_, bounds_memo_.rise, bounds_memo_.fall);
+    const ViableAcceleration part = viable_acceleration(state_.ddx, b, T_, bounds_memo_.rise, bounds_memo_.fall);
+    m.part.ddx = part.ddx;
+    m.part.jerk.lower = part.jerk.lower;
+    m.part.jerk.upper = part.jerk.upper;
+    m.part.reach_up = part.reach_up;
+    m.part.reach_down = part.reach_down;
+    m.part.room_up = part.room_up;
+    m.part.room_down = part.room_down;
     m.zero_within = false;
     m.certain_low = 0;
     m.certain_high = -1;
