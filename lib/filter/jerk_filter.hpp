@@ -41,8 +41,9 @@
 // next state's stop offset already put it beyond the tolerance, without the stop (the stop-bound
 // test).
 // Riding the braking surface is not shortcut: whether the state is still on it to the tolerance
-// needs the stop's offset, whose rounding cannot be predicted. Decision::full runs the whole
-// decision every sample (for tests).
+// needs the stop's offset, whose rounding cannot be predicted; the stop only guesses its sample
+// counts from the last sample's stop, and uses a guess only where it is checked. Decision::full
+// runs the whole decision every sample (for tests).
 
 #include <array>
 
