@@ -220,7 +220,7 @@ TEST(FilterFastPath, StopOffsetBoundsHoldOnRandomStops) {
 
 // The stop is the same, bit for bit, whatever the last stop its sample counts are guessed from:
 // one sample before along it (the guesses right), counts a sample off, far off (beyond
-// max_sample_corrections), none, or not numbers.
+// max_sample_corrections), none, or not numbers; stops at the filter's scales and over many decades.
 TEST(FilterFastPath, StopIsTheSameWhateverTheLastStop) {
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -229,9 +229,15 @@ TEST(FilterFastPath, StopIsTheSameWhateverTheLastStop) {
   const long count = 200000;
   long differing = 0, with_first_phase = 0, with_hold = 0;
   for (long i = 0; i < count; ++i) {
-    const double T = i % 2 == 0 ? 1e-3 : log_uniform(1e-4, 1e-1);
-    const StopLimits limits{log_uniform(1, 100), log_uniform(1, 100), log_uniform(0.1, 20), log_uniform(0.1, 20)};
-    const double de = sign() * log_uniform(1e-6, 10), dde = sign() * log_uniform(1e-6, 20);
+    double T = i % 2 == 0 ? 1e-3 : log_uniform(1e-4, 1e-1);
+    StopLimits limits{log_uniform(1, 100), log_uniform(1, 100), log_uniform(0.1, 20), log_uniform(0.1, 20)};
+    double de = sign() * log_uniform(1e-6, 10), dde = sign() * log_uniform(1e-6, 20);
+    if (i % 3 == 2) {  // over many decades, as StopOffsetBoundsHoldOnRandomStops
+      T = log_uniform(1e-5, 1e-1);
+      limits = {log_uniform(1e-2, 1e5), log_uniform(1e-2, 1e5), log_uniform(1e-9, 1e3), log_uniform(1e-9, 1e3)};
+      de = sign() * log_uniform(1e-12, 1e4);
+      dde = sign() * log_uniform(1e-10, 1e4);
+    }
     const Stop plain = fastest_stop(de, dde, limits, T);
     if (plain.first_phase > 0) ++with_first_phase;
     if (plain.hold >= 1) ++with_hold;
