@@ -450,9 +450,16 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     decel = -end.bounds.ddx_min;
   }
   // The filter lands on a reference it takes for a parabola; u_d's acceleration falling meanwhile
-  // (u_d''' < 0) would put u_d behind the landing. While u catches up from behind, the reference
-  // takes the acceleration u_d will have when the brake ends.
+  // (u_d''' < 0) would put u_d behind the landing. So the reference is the parabola that
+  // osculates u_d where the filter's three-sample landing ends, taken back to now: on u_d, the
+  // landing is then u_d's own jerk (before, u rode |u_d'''| T^3 ahead of it). While u catches up
+  // from behind, the reference also takes the acceleration u_d will have when the brake ends.
+  const double T = filter_.sample_time();
   filter::Reference desired{input.desired.u, input.desired.du, input.desired.ddu};
+  if (input.desired.dddu < 0) {
+    desired = {input.desired.u + 4.5 * T * T * T * input.desired.dddu, input.desired.du - 4.5 * T * T * input.desired.dddu,
+               input.desired.ddu + 3 * T * input.desired.dddu};
+  }
   if (now.x < input.desired.u && du > input.desired.du && input.desired.dddu < 0) {
     desired.ddr += input.desired.dddu * (du - input.desired.du) / decel;
   }

@@ -143,7 +143,8 @@ INSTANTIATE_TEST_SUITE_P(BothArms, ScalingPair,
 
 // The profile method (scaling_options.method: profile) on the same pairs. Asserted: kinematic
 // limits on every sample within 2e-6 of the limit (4e-16 measured), u never goes back (beyond
-// rounding), is never more than 1e-7 ahead of u_d (6.9e-8 measured on puma560-torque), does not
+// rounding), is never more than 1e-9 of u_f ahead of u_d (the TSS issue's target; 1.4e-10 measured
+// on puma560-torque, 6.9e-8 before the reference osculated u_d, docs/tss.md#online), does not
 // creep: once within 1e-3 of u_f with 0.5 s of the run left, it ends exactly on u_f; and (2.11):
 // every sample whose u', u'', u''' lie outside the intervals reported with it (by 1e-9) is a
 // declared one, a recovery after a limit change or a disturbance faster than the motion.
@@ -172,7 +173,7 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
     if (t.at(k, du) > 1e-9) ++moving;
   }
   EXPECT_EQ(backward, 0);
-  EXPECT_LE(lead, 1e-7);
+  EXPECT_LE(lead, 1e-9 * s.path->length());
   const test::Containment inside = test::containment(t);
   EXPECT_EQ(inside.undeclared, 0) << inside.outside << " samples outside, by up to " << inside.worst;
   const std::size_t last = t.row_count() - 1;
