@@ -1,6 +1,7 @@
 #include "control/inverse_dynamics_controller.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -57,14 +58,21 @@ InverseDynamicsController::InverseDynamicsController(const mjModel& plant_model,
 void InverseDynamicsController::evaluate_state(const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
-  for (int i = 0; i < m->nv; ++i) {
-    d->qpos[i] = q[i];
-    d->qvel[i] = dq[i];
+  // MuJoCo's stages are functions of qpos (and qvel) alone: at the same values, bit for bit, they
+  // are not run again. The path's table asks for M and the bias at three velocities per point
+  // (docs/tss.md#torque-along-the-path); the loop's estimate moves every period and runs them all.
+  const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(m->nv);
+  const bool same_q = evaluated_ && std::memcmp(d->qpos, q.data(), bytes) == 0;
+  if (same_q && std::memcmp(d->qvel, dq.data(), bytes) == 0) return;
+  std::memcpy(d->qvel, dq.data(), bytes);
+  if (!same_q) {
+    std::memcpy(d->qpos, q.data(), bytes);
+    // Only the stages M and the bias need: no collisions, constraints or actuation.
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_crb(m, d);  // d->qM, armature included
   }
-  // Only the stages M and the bias need: no collisions, constraints or actuation.
-  mj_kinematics(m, d);
-  mj_comPos(m, d);
-  mj_crb(m, d);     // d->qM, armature included
+  evaluated_ = true;
   mj_comVel(m, d);  // velocity-dependent quantities used by mj_rne
   mj_rne(m, d, 0, bias_.data());
   for (int i = 0; i < m->nv; ++i) bias_[i] += m->dof_damping[i] * dq[i];

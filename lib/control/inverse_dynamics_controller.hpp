@@ -61,7 +61,8 @@ class InverseDynamicsController {
   const mjModel& model() const { return *model_; }
 
  private:
-  // Runs MuJoCo's position and velocity stages needed for M^ and h^ at (q, dq), fills bias_.
+  // Runs MuJoCo's position and velocity stages needed for M^ and h^ at (q, dq), fills bias_;
+  // those already run at the same q (and dq), bit for bit, are not run again.
   void evaluate_state(const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
   void multiply_inertia(const Eigen::VectorXd& v, Eigen::VectorXd& result) const;
 
@@ -73,6 +74,7 @@ class InverseDynamicsController {
   Eigen::VectorXd friction_;  // f_i [N m]: the model's frictionloss, or 0 without compensation
   Eigen::VectorXd joint_friction_;  // the model's frictionloss [N m]
   double friction_velocity_ = 0.02;
+  bool evaluated_ = false;  // data_ holds the stages at its qpos, qvel
 };
 
 }  // namespace tss::control
