@@ -6,7 +6,10 @@
 //
 // Measured, not modelled: the sensor (with a seed of its own, so the run's noise sequence is
 // untouched) and the estimator run for `samples` periods; per joint, the largest |tau - tau_0|
-// and |(tau_k - tau_{k-1}) / T|, tau_0 the holding torque without noise.
+// and |(tau_k - tau_{k-1}) / T|, tau_0 the holding torque without noise. The IDC's torque at
+// each estimate comes from its model expanded once about rest (to first order in the position
+// noise, exactly in the velocity): within a relative 1.3e-7 of the IDC's own on every scenario
+// (docs/tss.md#start-up-cost).
 
 #include <string>
 #include <vector>
