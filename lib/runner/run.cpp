@@ -19,6 +19,7 @@
 #include "scenario/filter_scenario.hpp"
 #include "scenario/manipulator_scenario.hpp"
 #include "scenario/yaml_map.hpp"
+#include "simulation/feedback_share.hpp"
 #include "simulation/manipulator_run.hpp"
 #include "simulation/trajectory_scaling.hpp"
 
@@ -87,8 +88,10 @@ ScenarioRun run_loaded(const LoadedScenario& loaded, io::TraceSink& sink) {
             return filter_summary_json(s, run_filter_scenario(s, sink));
           },
           [&](const scenario::ManipulatorScenario& s) {
-            const simulation::ManipulatorRunResult run =
-                simulation::run_manipulator(s, s.scaling ? simulation::make_trajectory_scaling(s) : nullptr, sink);
+            // Measured once, for the run's notes and the TSS's reserve.
+            const simulation::FeedbackShare share = simulation::measure_feedback_share(s);
+            auto source = s.scaling ? simulation::make_trajectory_scaling(s, share) : nullptr;
+            const simulation::ManipulatorRunResult run = simulation::run_manipulator(s, share, std::move(source), sink);
             out.notes = run.summary.notes;
             return simulation::manipulator_summary_json(run.summary);
           }},

@@ -9,7 +9,6 @@
 #include "io/json.hpp"
 #include "io/trace_columns.hpp"
 #include "simulation/closed_loop.hpp"
-#include "simulation/feedback_share.hpp"
 #include "simulation/holding_torque.hpp"
 
 namespace tss::simulation {
@@ -62,6 +61,11 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
 
 ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenario,
                                      std::unique_ptr<path::ParameterSource> source, io::TraceSink& sink) {
+  return run_manipulator(scenario, measure_feedback_share(scenario), std::move(source), sink);
+}
+
+ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenario, const FeedbackShare& share,
+                                     std::unique_ptr<path::ParameterSource> source, io::TraceSink& sink) {
   const long n = scenario.dof();
   const long samples = scenario.header.sample_count();
   const std::vector<std::string> columns = manipulator_trace_columns(n);
@@ -74,7 +78,6 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   summary.max_tracking_error.assign(static_cast<std::size_t>(n), 0.0);
   summary.saturated_samples.assign(static_cast<std::size_t>(n), 0);
   if (!scenario.model_note.empty()) summary.notes.push_back(scenario.model_note);
-  const FeedbackShare share = measure_feedback_share(scenario);
   for (std::string& note : feedback_share_notes(scenario, share)) summary.notes.push_back(std::move(note));
   // The reserve is held back only by a scaled run; the time law alone holds nothing back.
   const Eigen::VectorXd reserve = scenario.scaling ? feedback_reserve(share).torque : Eigen::VectorXd::Zero(n);

@@ -18,6 +18,7 @@
 #include "io/trace_sink.hpp"
 #include "path/parameter_source.hpp"
 #include "scenario/manipulator_scenario.hpp"
+#include "simulation/feedback_share.hpp"
 
 namespace tss::simulation {
 
@@ -67,6 +68,11 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
 // The rows handed to sink as they are made (begin, add_row per sample, end) instead of kept;
 // source null: u = u_d. Checks for SIGINT and SIGTERM every sample (io::throw_if_interrupted).
 ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenario,
+                                     std::unique_ptr<path::ParameterSource> source, io::TraceSink& sink);
+// With the feedback share measured already (feedback_share.hpp), for the run's notes: the one a
+// TSS handed in was made with (make_trajectory_scaling(scenario, share)). The overloads above
+// measure it themselves.
+ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenario, const FeedbackShare& share,
                                      std::unique_ptr<path::ParameterSource> source, io::TraceSink& sink);
 
 // The summary as JSON text (the caller writes it atomically, e.g. io::write_file_atomically).

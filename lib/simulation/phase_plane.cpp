@@ -65,7 +65,7 @@ PhasePlane phase_plane(const scenario::ManipulatorScenario& scenario) {
     out.oracle.time = oracle.time;
   }
 
-  const auto tss = make_profile_scaling(scenario);
+  const auto tss = make_profile_scaling(scenario, measure_feedback_share(scenario));
   const scaling::SpeedProfile& profile = tss->speed_profile();
   out.profile.name = "speed profile (profile method)";
   for (std::size_t i = 0; i < profile.squared_speed().size(); ++i) {

@@ -5,12 +5,12 @@
 #include "io/input_error.hpp"
 #include "scaling/trajectory_scaling_system.hpp"
 #include "simulation/controller_dynamics.hpp"
-#include "simulation/feedback_share.hpp"
 
 namespace tss::simulation {
 
-std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& s) {
-  const FeedbackShare held_back = feedback_reserve(measure_feedback_share(s));
+std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& s,
+                                                                    const FeedbackShare& share) {
+  const FeedbackShare held_back = feedback_reserve(share);
   scaling::FeedbackReserve reserve{held_back.torque, held_back.torque_rate};
   simulation::ControllerDynamics dynamics(*s.model, s.controller);
   // The TSS's own copy of the schedule, checked when the scenario was read.
@@ -19,7 +19,12 @@ std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenar
 }
 
 std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& s) {
-  if (s.scaling_settings.method == scaling::ScalingMethod::profile) return make_profile_scaling(s);
+  return make_trajectory_scaling(s, measure_feedback_share(s));
+}
+
+std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& s,
+                                                               const FeedbackShare& share) {
+  if (s.scaling_settings.method == scaling::ScalingMethod::profile) return make_profile_scaling(s, share);
   const Eigen::Index n = s.dof();
   return std::make_unique<scaling::TrajectoryScalingSystem>(
       s.path, std::make_unique<simulation::ControllerDynamics>(*s.model, s.controller),

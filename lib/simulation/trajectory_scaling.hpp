@@ -8,13 +8,20 @@
 #include "path/parameter_source.hpp"
 #include "scaling/profile_scaling_system.hpp"
 #include "scenario/manipulator_scenario.hpp"
+#include "simulation/feedback_share.hpp"
 
 namespace tss::simulation {
 
+// share: the feedback share measured on the arm at rest (feedback_share.hpp), the one the run
+// reports on, so that a run measures it once; the profile method holds back feedback_reserve(share),
+// the reactive method does not use it.
+std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& scenario,
+                                                               const FeedbackShare& share);
+// The same with the share measured here.
 std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& scenario);
 
-// The profile method's TSS of the scenario, whatever its scaling_options say: its feedback reserve
-// measured on the arm at rest (feedback_share.hpp) with a fifth more.
-std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& scenario);
+// The profile method's TSS of the scenario, whatever its scaling_options say.
+std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& scenario,
+                                                                    const FeedbackShare& share);
 
 }  // namespace tss::simulation
