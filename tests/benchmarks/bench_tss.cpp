@@ -13,6 +13,7 @@
 #include "scenario/manipulator_scenario.hpp"
 #include "scenario/yaml_map.hpp"
 #include "simulation/controller_dynamics.hpp"
+#include "simulation/feedback_share.hpp"
 #include "simulation/trajectory_scaling.hpp"
 
 namespace {
@@ -80,15 +81,55 @@ void timer_pause_resume(benchmark::State& state) {
 }
 
 // Start-up work of a TSS (for the profile method: the feedback share measured over 2000
-// periods, the model tabulated along the path, the speed profile and the target speeds).
-void tss_start(benchmark::State& state, const char* scenario_name, tss::scaling::ScalingMethod method) {
+// periods, the model tabulated along the path, the speed profile; docs/tss.md#start-up-cost), with
+// the scenario's profile_intervals or the given number.
+void tss_start(benchmark::State& state, const char* scenario_name, tss::scaling::ScalingMethod method,
+               int intervals = 0) {
   const std::filesystem::path file =
       std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (std::string(scenario_name) + ".yaml");
   auto s = tss::scenario::read_manipulator_scenario(tss::scenario::load_yaml_file(file), file);
   s.scaling_settings.method = method;
+  if (intervals > 0) s.scaling_settings.profile_intervals = intervals;
   for (auto _ : state) benchmark::DoNotOptimize(tss::simulation::make_trajectory_scaling(s));
   state.SetLabel(std::to_string(s.dof()) + " joints, " + std::to_string(s.scaling_settings.profile_intervals) +
                  " intervals");
+}
+
+// The parts of tss_start (docs/tss.md#start-up-cost), each timed alone on the scenario with
+// profile_intervals set to `intervals` (its own 1000, or the TSS issue's 4000-point path):
+// the feedback share, the controller's model copy the TSS owns, the table along the path, and
+// the whole ProfileScalingSystem (table, ceiling, speed profile), whose excess over the table is
+// the profile's cost.
+enum class StartPart { feedback_share, controller_model, path_dynamics, profile_system };
+
+void tss_start_part(benchmark::State& state, const char* scenario_name, int intervals, StartPart part) {
+  const std::filesystem::path file =
+      std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (std::string(scenario_name) + ".yaml");
+  auto s = tss::scenario::read_manipulator_scenario(tss::scenario::load_yaml_file(file), file);
+  s.scaling_settings.method = tss::scaling::ScalingMethod::profile;
+  s.scaling_settings.profile_intervals = intervals;
+  const tss::simulation::FeedbackShare held_back =
+      tss::simulation::feedback_reserve(tss::simulation::measure_feedback_share(s));
+  tss::simulation::ControllerDynamics dynamics(*s.model, s.controller);
+  for (auto _ : state) {
+    switch (part) {
+      case StartPart::feedback_share:
+        benchmark::DoNotOptimize(tss::simulation::measure_feedback_share(s));
+        break;
+      case StartPart::controller_model:
+        benchmark::DoNotOptimize(tss::simulation::ControllerDynamics(*s.model, s.controller));
+        break;
+      case StartPart::path_dynamics:
+        benchmark::DoNotOptimize(tss::scaling::PathDynamicsTable(*s.path, dynamics, intervals));
+        break;
+      case StartPart::profile_system:
+        benchmark::DoNotOptimize(tss::scaling::ProfileScalingSystem(
+            s.path, dynamics, s.limits, {held_back.torque, held_back.torque_rate}, s.header.sample_time,
+            s.scaling_settings));
+        break;
+    }
+  }
+  state.SetLabel(std::to_string(s.dof()) + " joints, " + std::to_string(intervals) + " intervals");
 }
 
 using tss::scaling::ScalingMethod;
@@ -96,6 +137,24 @@ BENCHMARK_CAPTURE(tss_start, puma560_profile, "puma560-cyclic-scaled", ScalingMe
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(tss_start, iiwa7_profile, "iiwa7-cyclic-scaled", ScalingMethod::profile)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(tss_start, iiwa7_profile_4000, "iiwa7-cyclic-scaled", ScalingMethod::profile, 4000)
+    ->Unit(benchmark::kMillisecond);
+#define TSS_START_PARTS(arm, scenario, intervals)                                                                  \
+  BENCHMARK_CAPTURE(tss_start_part, arm##_##intervals##_feedback_share, scenario, intervals,                     \
+                    StartPart::feedback_share)                                                                     \
+      ->Unit(benchmark::kMillisecond);                                                                             \
+  BENCHMARK_CAPTURE(tss_start_part, arm##_##intervals##_controller_model, scenario, intervals,                   \
+                    StartPart::controller_model)                                                                   \
+      ->Unit(benchmark::kMillisecond);                                                                             \
+  BENCHMARK_CAPTURE(tss_start_part, arm##_##intervals##_path_dynamics, scenario, intervals,                      \
+                    StartPart::path_dynamics)                                                                      \
+      ->Unit(benchmark::kMillisecond);                                                                             \
+  BENCHMARK_CAPTURE(tss_start_part, arm##_##intervals##_profile_system, scenario, intervals,                     \
+                    StartPart::profile_system)                                                                     \
+      ->Unit(benchmark::kMillisecond)
+TSS_START_PARTS(puma560, "puma560-cyclic-scaled", 1000);
+TSS_START_PARTS(iiwa7, "iiwa7-cyclic-scaled", 1000);
+TSS_START_PARTS(iiwa7, "iiwa7-cyclic-scaled", 4000);
 BENCHMARK(timer_pause_resume)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(tss_period, planar2, "planar2-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(tss_period, puma560, "puma560-cyclic-scaled", ScalingMethod::reactive)->Unit(benchmark::kMicrosecond);
