@@ -25,6 +25,13 @@ InverseDynamicsController::InverseDynamicsController(const mjModel& plant_model,
     model_->body_mass[b] *= settings.mass_scale;
     for (int k = 0; k < 3; ++k) model_->body_inertia[3 * b + k] *= settings.mass_scale;
   }
+  // Its data serves M and the bias only: no contacts or constraints, and a stack for mj_rne's
+  // per-body temporaries. MuJoCo's defaults (njmax 500, nconmax 100, a 10 MB stack) made each
+  // controller allocate and clear about 13 MB (docs/tss.md#start-up-cost); a stack too small
+  // would stop the program with MuJoCo's error, not compute anything else.
+  model_->njmax = 0;
+  model_->nconmax = 0;
+  model_->nstack = 1000 + 100 * (model_->nv + model_->nbody);
   data_ = mujoco_model::make_data(*model_);
   mj_setConst(model_.get(), data_.get());
 
