@@ -1,7 +1,8 @@
 # filter/types.hpp is plain data (bounds, reference, state, the exact discretisation), used
-# without the filters themselves.
+# without the filters themselves; precision.hpp its tolerances (the loaders check the jerk bounds
+# the filter resolves).
 add_library(tss_filter_types INTERFACE)
-tss_target_headers(tss_filter_types types.hpp)
+tss_target_headers(tss_filter_types types.hpp precision.hpp)
 
 add_library(tss_filter jerk_filter.cpp stopping.cpp velocity_guard.cpp zm2002_filter.cpp factory.cpp)
 tss_target_headers(tss_filter)

@@ -19,6 +19,19 @@ inline constexpr double bound_slack_relative = 1e-12;
 // Jerks smaller than this fraction of the jerk range are rounding residue and output as 0.
 inline constexpr double zero_jerk_relative = 1e-12;
 
+// The jerk bounds the decision resolves at sample time T: |U| T of at least min_jerk_step
+// (below it the stops' quadratics in (U T)^2 underflow and the output is NaN), and at most
+// max_jerk_step_range times the acceleration range S+ - S- (the filter needs jerks of about
+// (S+ - S-) / T, and a jerk below zero_jerk_relative of U is output as 0: at 1e12 the output stood
+// still). Where bounds are read, both are checked (jerk_bound_resolved).
+inline constexpr double min_jerk_step = 1e-150;
+inline constexpr double max_jerk_step_range = 1e10;
+
+constexpr bool jerk_bound_resolved(double jerk_bound, double acceleration_range, double T) {
+  const double step = (jerk_bound < 0 ? -jerk_bound : jerk_bound) * T;
+  return step >= min_jerk_step && step <= max_jerk_step_range * acceleration_range;
+}
+
 // Root search for the jerk that lands on the braking surface: stop when the bracket is below
 // this fraction of the jerk range, or after max_root_iterations.
 inline constexpr double root_relative = 1e-14;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "filter/precision.hpp"
 #include "io/trace.hpp"
+#include "scenario/format_number.hpp"
 
 namespace tss::scenario {
 
@@ -107,6 +109,14 @@ FilterScenario read_filter_scenario(const YamlMap& root, const std::filesystem::
     row.finish();
     if (!s.bounds.empty() && !(t > s.bounds.rows().back().t)) {
       row.fail("t", "bound rows' times must increase strictly");
+    }
+    for (const double jerk : {bounds.dddx_min, bounds.dddx_max}) {
+      if (!filter::precision::jerk_bound_resolved(jerk, bounds.ddx_max - bounds.ddx_min, s.header.sample_time)) {
+        row.fail("dddx", "jerk bound " + format_number(jerk) + " times sample_time must lie between " +
+                             format_number(filter::precision::min_jerk_step) + " and " +
+                             format_number(filter::precision::max_jerk_step_range) +
+                             " times the acceleration range (docs/filter.md#precision-constants)");
+      }
     }
     s.bounds.add(t, bounds);
   }

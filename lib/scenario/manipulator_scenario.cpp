@@ -4,21 +4,17 @@
 #include <cstdio>
 #include <numbers>
 
+#include "filter/precision.hpp"
 #include "mujoco_model/model_layout.hpp"
 #include "mujoco_model/mujoco_ptr.hpp"
 #include "path/cyclic_path.hpp"
 #include "path/line_path.hpp"
 #include "path/spline_path.hpp"
+#include "scenario/format_number.hpp"
 
 namespace tss::scenario {
 
 namespace {
-
-std::string format_number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
 
 std::string element_key(const YamlMap& map, const std::string& key, std::size_t i) {
   return map.key_path(key) + "[" + std::to_string(i) + "]";
@@ -424,6 +420,14 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
       options.fail("braking_deceleration", "must not exceed max_acceleration");
     }
     if (b.jerk_reserve > b.max_jerk) options.fail("jerk_reserve", "must not exceed max_jerk");
+    // The scaling filter's jerk bounds lie between them, its acceleration range within max_acceleration.
+    for (const auto& [key, jerk] : {std::pair<const char*, double>{"max_jerk", b.max_jerk}, {"jerk_reserve", b.jerk_reserve}}) {
+      if (!filter::precision::jerk_bound_resolved(jerk, 2 * b.max_acceleration, s.header.sample_time)) {
+        options.fail(key, "times sample_time must lie between " + format_number(filter::precision::min_jerk_step) +
+                              " and " + format_number(filter::precision::max_jerk_step_range) +
+                              " times 2 max_acceleration (docs/filter.md#precision-constants)");
+      }
+    }
     const long points = options.integer_or("look_ahead_points", s.scaling_settings.look_ahead_points);
     if (points < 1 || points > 1000) options.fail("look_ahead_points", "expected a whole number in [1, 1000]");
     s.scaling_settings.look_ahead_points = static_cast<int>(points);

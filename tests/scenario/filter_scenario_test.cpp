@@ -178,6 +178,11 @@ TEST_F(FilterScenarioTest, EveryClassOfBadInputNamesFileLineAndKey) {
        "bounds[0].ddx", "lower <= 0 <= upper"},
       {"jerk touching 0", with("[-25, 20]", "[0, 20]"), "[0, 20]", "bounds[0].dddx",
        "lower < 0 < upper"},
+      // Jerk bounds the filter cannot resolve: it stood still (1e20) or returned NaN (1e-200).
+      {"huge jerk bound", with("[-25, 20]", "[-25, 1e20]"), "[-25, 1e20]", "bounds[0].dddx",
+       "jerk bound 1e+20"},
+      {"tiny jerk bound", with("[-19, 19]", "[-1e-200, 19]"), "[-1e-200, 19]", "bounds[1].dddx",
+       "acceleration range"},
       // Times that do not increase, or do not start at 0.
       {"repeated segment time", with("{t: 3.0, r: 4", "{t: 0.5, r: 4"), "{t: 0.5, r: 4, dr",
        "reference[2].t", "increase strictly"},

@@ -119,6 +119,9 @@ TEST(ManipulatorScenario, ScalingOptionsAreChecked) {
   expect_error("scaling-options", text, "scaling_options.braking_deceleration", 32, "positive");
   text = replace(planar2_yaml(), "scaling: false", "scaling: true\nscaling_options: {colour: 1}");
   expect_error("scaling-unknown", text, "scaling_options.colour", 32, "unknown key");
+  // A jerk bound the scaling filter cannot resolve against its acceleration range.
+  text = replace(planar2_yaml(), "scaling: false", "scaling: true\nscaling_options: {max_jerk: 1e20}");
+  expect_error("scaling-jerk", text, "scaling_options.max_jerk", 32, "2 max_acceleration");
 }
 
 TEST(ManipulatorScenario, LimitChangesKeepWhatTheyLeaveOut) {
