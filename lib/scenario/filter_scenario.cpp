@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "filter/precision.hpp"
+#include "io/number_text.hpp"
 #include "io/trace.hpp"
-#include "scenario/format_number.hpp"
 
 namespace tss::scenario {
 
@@ -112,9 +112,9 @@ FilterScenario read_filter_scenario(const YamlMap& root, const std::filesystem::
     }
     for (const double jerk : {bounds.dddx_min, bounds.dddx_max}) {
       if (!filter::precision::jerk_bound_resolved(jerk, bounds.ddx_max - bounds.ddx_min, s.header.sample_time)) {
-        row.fail("dddx", "jerk bound " + format_number(jerk) + " times sample_time must lie between " +
-                             format_number(filter::precision::min_jerk_step) + " and " +
-                             format_number(filter::precision::max_jerk_step_range) +
+        row.fail("dddx", "jerk bound " + io::number_text(jerk, 6) + " times sample_time must lie between " +
+                             io::number_text(filter::precision::min_jerk_step, 6) + " and " +
+                             io::number_text(filter::precision::max_jerk_step_range, 6) +
                              " times the acceleration range (docs/filter.md#precision-constants)");
       }
     }

@@ -5,12 +5,12 @@
 #include <numbers>
 
 #include "filter/precision.hpp"
+#include "io/number_text.hpp"
 #include "mujoco_model/model_layout.hpp"
 #include "mujoco_model/mujoco_ptr.hpp"
 #include "path/cyclic_path.hpp"
 #include "path/line_path.hpp"
 #include "path/spline_path.hpp"
-#include "scenario/format_number.hpp"
 
 namespace tss::scenario {
 
@@ -87,8 +87,8 @@ void joint_intervals(const YamlMap& map, const std::string& key, long joints, Si
     const double lower = finite_number(map, pair[0], where + "[0]");
     const double upper = finite_number(map, pair[1], where + "[1]");
     if (lower > upper) {
-      fail_at(map, pair, where, "lower bound " + format_number(lower) + " exceeds upper bound " +
-                                    format_number(upper));
+      fail_at(map, pair, where, "lower bound " + io::number_text(lower, 6) + " exceeds upper bound " +
+                                    io::number_text(upper, 6));
     }
     if (sign == Sign::zero_inside && (lower > 0 || upper < 0)) {
       fail_at(map, pair, where, "expected lower <= 0 <= upper (rest must be allowed)");
@@ -99,13 +99,13 @@ void joint_intervals(const YamlMap& map, const std::string& key, long joints, Si
 }
 
 void require_positive(const YamlMap& map, const std::string& key, double value) {
-  if (!(value > 0)) map.fail(key, "expected a positive number, found " + format_number(value));
+  if (!(value > 0)) map.fail(key, "expected a positive number, found " + io::number_text(value, 6));
 }
 
 void require_non_negative(const YamlMap& map, const std::string& key, const std::vector<double>& values) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (values[i] < 0) {
-      map.fail(key, "entry " + std::to_string(i) + " is negative (" + format_number(values[i]) +
+      map.fail(key, "entry " + std::to_string(i) + " is negative (" + io::number_text(values[i], 6) +
                         "); expected >= 0");
     }
   }
@@ -171,8 +171,8 @@ std::shared_ptr<const path::TimeLaw> read_time_law(const YamlMap& spec, std::str
     const double ramp = spec.number("ramp_time");
     require_positive(spec, "ramp_time", ramp);
     if (speed * ramp > u_final) {
-      spec.fail("ramp_time", "the two ramps cover speed * ramp_time = " + format_number(speed * ramp) +
-                                 ", more than the path length u_f = " + format_number(u_final));
+      spec.fail("ramp_time", "the two ramps cover speed * ramp_time = " + io::number_text(speed * ramp, 6) +
+                                 ", more than the path length u_f = " + io::number_text(u_final, 6));
     }
     return std::make_shared<path::SmoothConstantSpeed>(u_final, speed, ramp, start);
   }
@@ -193,12 +193,12 @@ void check_path(const YamlMap& spec, const path::Path& p, const mjModel& model) 
       const double lo = model.jnt_range[2 * j], hi = model.jnt_range[2 * j + 1];
       if (point.f[j] < lo || point.f[j] > hi) {
         spec.fail_here("the path leaves the range of joint " + std::to_string(j + 1) + " [" +
-                       format_number(lo) + ", " + format_number(hi) + "] rad at u = " +
-                       format_number(u) + " (q = " + format_number(point.f[j]) + " rad)");
+                       io::number_text(lo, 6) + ", " + io::number_text(hi, 6) + "] rad at u = " +
+                       io::number_text(u, 6) + " (q = " + io::number_text(point.f[j], 6) + " rad)");
       }
     }
     if (!(point.df.norm() > scale)) {
-      spec.fail_here("f'(u) vanishes at u = " + format_number(u) +
+      spec.fail_here("f'(u) vanishes at u = " + io::number_text(u, 6) +
                      " (a path must keep f' != 0; for a cyclic path, use different phases)");
     }
   }
@@ -209,9 +209,9 @@ void check_initial(const YamlMap& root, const Eigen::VectorXd& q, const mjModel&
     if (!model.jnt_limited[j]) continue;
     const double lo = model.jnt_range[2 * j], hi = model.jnt_range[2 * j + 1];
     if (q[j] < lo || q[j] > hi) {
-      root.fail("initial", "joint " + std::to_string(j + 1) + " starts at " + format_number(q[j]) +
-                               " rad, outside its range [" + format_number(lo) + ", " +
-                               format_number(hi) + "]");
+      root.fail("initial", "joint " + std::to_string(j + 1) + " starts at " + io::number_text(q[j], 6) +
+                               " rad, outside its range [" + io::number_text(lo, 6) + ", " +
+                               io::number_text(hi, 6) + "]");
     }
   }
 }
@@ -234,9 +234,9 @@ scaling::JointLimits read_limits(const YamlMap& limits, long n, const mujoco_mod
     const mujoco_model::JointActuation& motor = actuation.joints[static_cast<std::size_t>(i)];
     const double act_lo = motor.torque_min, act_hi = motor.torque_max;
     if (lo < act_lo || hi > act_hi) {
-      limits.fail("torque", "joint " + std::to_string(i + 1) + ": [" + format_number(lo) + ", " +
-                                format_number(hi) + "] N m exceeds the actuator range [" +
-                                format_number(act_lo) + ", " + format_number(act_hi) + "]");
+      limits.fail("torque", "joint " + std::to_string(i + 1) + ": [" + io::number_text(lo, 6) + ", " +
+                                io::number_text(hi, 6) + "] N m exceeds the actuator range [" +
+                                io::number_text(act_lo, 6) + ", " + io::number_text(act_hi, 6) + "]");
     }
   }
   limits.finish();
@@ -423,8 +423,8 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
     // The scaling filter's jerk bounds lie between them, its acceleration range within max_acceleration.
     for (const auto& [key, jerk] : {std::pair<const char*, double>{"max_jerk", b.max_jerk}, {"jerk_reserve", b.jerk_reserve}}) {
       if (!filter::precision::jerk_bound_resolved(jerk, 2 * b.max_acceleration, s.header.sample_time)) {
-        options.fail(key, "times sample_time must lie between " + format_number(filter::precision::min_jerk_step) +
-                              " and " + format_number(filter::precision::max_jerk_step_range) +
+        options.fail(key, "times sample_time must lie between " + io::number_text(filter::precision::min_jerk_step, 6) +
+                              " and " + io::number_text(filter::precision::max_jerk_step_range, 6) +
                               " times 2 max_acceleration (docs/filter.md#precision-constants)");
       }
     }

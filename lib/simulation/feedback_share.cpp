@@ -5,8 +5,8 @@
 
 #include "control/inverse_dynamics_controller.hpp"
 #include "estimation/joint_state_estimator.hpp"
+#include "io/number_text.hpp"
 #include "sensor/position_sensor.hpp"
-#include "simulation/note_text.hpp"
 
 namespace tss::simulation {
 
@@ -73,11 +73,15 @@ RestDynamics rest_dynamics(control::InverseDynamicsController& controller, const
 
 }  // namespace
 
+sensor::SensorSettings feedback_share_sensor(const scenario::ManipulatorScenario& s) {
+  sensor::SensorSettings settings = s.sensor;
+  settings.seed ^= 0x9e3779b97f4a7c15ull;  // independent of the run's own noise
+  return settings;
+}
+
 FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& s, int samples) {
   const Eigen::Index n = s.dof();
-  sensor::SensorSettings sensor_settings = s.sensor;
-  sensor_settings.seed ^= 0x9e3779b97f4a7c15ull;  // independent of the run's own noise
-  sensor::PositionSensor sensor(sensor_settings);
+  sensor::PositionSensor sensor(feedback_share_sensor(s));
   estimation::JointStateEstimator estimator(s.estimator);
   control::InverseDynamicsController controller(*s.model, s.controller);
 
@@ -129,13 +133,13 @@ std::vector<std::string> feedback_share_notes(const scenario::ManipulatorScenari
     const double rate = std::min(-limits.torque_rate_min[i], limits.torque_rate_max[i]);
     if (share.torque[i] > half_range) {
       notes.push_back(joint + ": the feedback of the sensor noise alone (at rest) reaches " +
-                      note_number(share.torque[i]) + " N m, more than half its torque range (" +
-                      note_number(half_range) + " N m); the torque limit cannot be held: lower the gains or the noise");
+                      io::number_text(share.torque[i], 4) + " N m, more than half its torque range (" +
+                      io::number_text(half_range, 4) + " N m); the torque limit cannot be held: lower the gains or the noise");
     }
     if (share.torque_rate[i] > rate) {
       notes.push_back(joint + ": the feedback of the sensor noise alone (at rest) reaches " +
-                      note_number(share.torque_rate[i]) + " N m/s, more than its torque-rate limit (" +
-                      note_number(rate) + " N m/s); that limit cannot be held: lower the gains or the noise");
+                      io::number_text(share.torque_rate[i], 4) + " N m/s, more than its torque-rate limit (" +
+                      io::number_text(rate, 4) + " N m/s); that limit cannot be held: lower the gains or the noise");
     }
   }
   return notes;

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "scenario/manipulator_scenario.hpp"
+#include "sensor/sensor_settings.hpp"
 
 namespace tss::simulation {
 
@@ -26,6 +27,9 @@ struct FeedbackShare {
 };
 
 FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& scenario, int samples = 2000);
+
+// The scenario's sensor with the seed of its own that the measurement uses.
+sensor::SensorSettings feedback_share_sensor(const scenario::ManipulatorScenario& scenario);
 
 // What the profile TSS holds back for the feedback: the share with a fifth more, for the longer
 // run (its largest value over 2000 samples is about 3.5 standard deviations).

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "control/inverse_dynamics_controller.hpp"
-#include "simulation/note_text.hpp"
+#include "io/number_text.hpp"
 
 namespace tss::simulation {
 
@@ -39,9 +39,9 @@ std::vector<std::string> holding_torque_notes(const scenario::ManipulatorScenari
       const auto joint = static_cast<std::size_t>(i);
       if (noted[joint] || (tau[i] >= lower[i] && tau[i] <= upper[i])) continue;
       noted[joint] = true;
-      notes.push_back("joint " + std::to_string(i + 1) + ": holding the arm at rest at u = " + note_number(u) +
-                      " needs " + note_number(tau[i]) + " N m, outside the torque range the TSS keeps [" +
-                      note_number(lower[i]) + ", " + note_number(upper[i]) +
+      notes.push_back("joint " + std::to_string(i + 1) + ": holding the arm at rest at u = " + io::number_text(u, 4) +
+                      " needs " + io::number_text(tau[i], 4) + " N m, outside the torque range the TSS keeps [" +
+                      io::number_text(lower[i], 4) + ", " + io::number_text(upper[i], 4) +
                       "] (limits at t = 0 less the feedback reserve" +
                       (with_margin ? " and the profile margin" : "") +
                       "): a scaled run stops before it");

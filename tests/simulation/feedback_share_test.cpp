@@ -23,9 +23,7 @@ namespace {
 // The share with the IDC evaluated on every sample at the estimate.
 simulation::FeedbackShare share_with_the_controller(const scenario::ManipulatorScenario& s, int samples) {
   const Eigen::Index n = s.dof();
-  sensor::SensorSettings sensor_settings = s.sensor;
-  sensor_settings.seed ^= 0x9e3779b97f4a7c15ull;
-  sensor::PositionSensor sensor(sensor_settings);
+  sensor::PositionSensor sensor(simulation::feedback_share_sensor(s));
   estimation::JointStateEstimator estimator(s.estimator);
   control::InverseDynamicsController controller(*s.model, s.controller);
   path::JointReference rest(n);
