@@ -40,11 +40,13 @@ constexpr Reference advance(const Reference& ref, double T) {
   return {ref.r + T * ref.dr + T * T / 2 * ref.ddr, ref.dr + T * ref.ddr, ref.ddr};
 }
 
-// The parabola that the state reaches in one period with `jerk`: the state advanced by that step,
-// taken back one period along a parabola. Handed to a filter as its reference, it commands that
-// jerk (the one-sample landing is the fastest there is), within the bounds the filter keeps.
-constexpr Reference one_step_reference(const State& s, double jerk, double T) {
-  return {s.x + T * T * T / 6 * jerk, s.dx - T * T / 2 * jerk, s.ddx + T * jerk};
+// The parabola that meets, `horizon` on, the motion from s with a constant jerk (in value,
+// slope and curvature), taken back to now. Handed to a filter as its reference: with horizon T it
+// commands that jerk (the one-sample landing is the fastest there is), within the bounds the
+// filter keeps; with horizon 3T, where the filter's three-sample landing ends, a reference moving
+// with that jerk is followed with that jerk instead of riding a parabola's error ahead of it.
+constexpr Reference landing_reference(const State& s, double jerk, double horizon) {
+  return {s.x + horizon * horizon * horizon / 6 * jerk, s.dx - horizon * horizon / 2 * jerk, s.ddx + horizon * jerk};
 }
 
 }  // namespace tss::filter

@@ -73,8 +73,10 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   surprise_.setZero(n);
   anticipated_held_back_ = reserve_.torque;
   surprise_decay_ = std::exp(-sample_time / kSurpriseTime);
-  disturbance_history_.assign(static_cast<std::size_t>(std::max(1.0, std::ceil(kFollowTimeMax / sample_time))),
+  // At least this period's and the one before; the first holds the disturbance at the start, 0.
+  disturbance_history_.assign(static_cast<std::size_t>(std::max(2.0, std::ceil(kFollowTimeMax / sample_time))),
                               Eigen::VectorXd::Zero(n));
+  history_next_ = history_count_ = 1;
   adopt_limits(limits_.at(0.0));
 }
 
@@ -98,9 +100,10 @@ bool ProfileScalingSystem::inside_before_disturbance(const filter::State& now) {
   const double speed_gap = std::max(now.dx - b.dx_max, 0.0);
   const double follow = filter_.sample_time() + acceleration_gap / jerk + speed_gap / std::max(-b.ddx_min, 1e-9);
   const auto periods = static_cast<std::size_t>(std::ceil(follow / filter_.sample_time()));
-  const std::size_t back = std::min(periods, history_count_);
+  // The newest entry is this period's (the state is outside with it): from the one before on.
+  const std::size_t back = std::min(periods, history_count_ - 1);
   const std::size_t size = disturbance_history_.size();
-  for (std::size_t k = 1; k <= back; ++k) {
+  for (std::size_t k = 2; k <= back + 1; ++k) {
     narrow_torque_limits(disturbance_history_[(history_next_ + size - k) % size], reserve_.torque, lookback_);
     if (inside(now, bounds_at(now, lookback_, kBoundsOnly, state_sample_).bounds)) return true;
   }
@@ -281,7 +284,7 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   const double near = std::clamp(1 - std::abs(now.dx - target_speed_) / (0.1 * target_speed_ + 1e-9), 0.0, 1.0);
   const double ddr = near * std::clamp(target_ddu_now_, 0.5 * bounds.ddx_min, 0.5 * bounds.ddx_max);
   const filter::StopLimits limits{bounds.dddx_max, -bounds.dddx_min, bounds.ddx_max - ddr, ddr - bounds.ddx_min};
-  // Within a band about the target the reference commands a jerk (filter::one_step_reference)
+  // Within a band about the target the reference commands a jerk (filter::landing_reference)
   // that steers u' to the middle of the band and u'' to the ramp's, with time constant
   // kBandSteerTime, and none below kBandDeadJerk of U+: re-landing on a reference that curves, or
   // holding u'' until the state left the band and then landing, flipped the jerk's sign twice per
@@ -296,7 +299,7 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
     double jerk = std::clamp(-2 / tau * (now.ddx - ddr) - speed_error / (tau * tau), 0.5 * bounds.dddx_min,
                              0.5 * bounds.dddx_max);
     if (std::abs(jerk) < kBandDeadJerk * bounds.dddx_max) jerk = 0;
-    return filter::one_step_reference(now, jerk, T);
+    return filter::landing_reference(now, jerk, T);
   }
   const filter::Stop stop = filter::fastest_stop(now.dx - target_speed_, now.ddx - ddr, limits, T);
   return {now.x + stop.offset, target_speed_, ddr};
@@ -421,13 +424,12 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   const BoundsStatus status = status_;
   recovering_ = recovering_ && !inside(now, at_state_);
   // Outside its intervals, but inside them with the disturbance the last period's anticipation
-  // assumed, the one measured up to then, the one the profile was made with, or one measured
-  // within the time u'' and u' need to follow the intervals to where they are now: what was
+  // assumed, the one the profile was made with, or one measured within the time u'' and u' need
+  // to follow the intervals to where they are now (a period at least): what was
   // measured since moved them past the state faster than the jerk bound lets the state follow
   // (a joint held by stiction, say). A declared recovery too, until the state is inside again.
   disturbed_ = !recovering_ && !inside(now, at_state_) &&
                (disturbed_ || inside(now, bounds_at(now, last_anticipated_, kBoundsOnly, state_sample_).bounds) ||
-                inside(now, bounds_at(now, last_effective_, kBoundsOnly, state_sample_).bounds) ||
                 inside(now, bounds_at(now, planned_, kBoundsOnly, state_sample_).bounds) ||
                 inside_before_disturbance(now));
 
@@ -454,14 +456,11 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // osculates u_d where the filter's three-sample landing ends, taken back to now: on u_d, the
   // landing is then u_d's own jerk (before, u rode |u_d'''| T^3 ahead of it). While u catches up
   // from behind, the reference also takes the acceleration u_d will have when the brake ends.
-  const double T = filter_.sample_time();
   filter::Reference desired{input.desired.u, input.desired.du, input.desired.ddu};
   if (input.desired.dddu < 0) {
-    desired = {input.desired.u + 4.5 * T * T * T * input.desired.dddu, input.desired.du - 4.5 * T * T * input.desired.dddu,
-               input.desired.ddu + 3 * T * input.desired.dddu};
-  }
-  if (now.x < input.desired.u && du > input.desired.du && input.desired.dddu < 0) {
-    desired.ddr += input.desired.dddu * (du - input.desired.du) / decel;
+    desired = filter::landing_reference({input.desired.u, input.desired.du, input.desired.ddu}, input.desired.dddu,
+                                        3 * filter_.sample_time());
+    if (now.x < input.desired.u && du > input.desired.du) desired.ddr += input.desired.dddu * (du - input.desired.du) / decel;
   }
   if (rest_version_ != effective_version_) {
     rest_ddu_min_ = intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly, elsewhere_sample_).bounds.ddx_min;

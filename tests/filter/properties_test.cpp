@@ -204,9 +204,9 @@ TEST(FilterProperties, BoundChangesMidTransient) {
 // A reference the bounds make unreachable (a ramp faster than R+ or R-): the filter follows
 // as closely as the bounds allow, never exceeds them, settles on the velocity bound, and does
 // not chatter.
-// one_step_reference (types.hpp) commands a jerk: from a state well inside its bounds the filter
+// landing_reference (types.hpp) one period on commands a jerk: from a state well inside its bounds the filter
 // lands on it in one sample with that jerk, then rests on it. 100k seeded cases.
-TEST(FilterProperties, OneStepReferenceCommandsItsJerk) {
+TEST(FilterProperties, LandingReferenceCommandsItsJerk) {
   std::mt19937_64 rng(20261217);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int wrong_jerk = 0, not_resting = 0, landed = 0, rested = 0;
@@ -224,7 +224,7 @@ TEST(FilterProperties, OneStepReferenceCommandsItsJerk) {
     // Small enough that the landing stays within S as well.
     const double jerk_range = std::min(std::min(b.dddx_max, -b.dddx_min) / 10, std::min(b.ddx_max, -b.ddx_min) / (4 * kT));
     const double jerk = (unit(rng) - 0.5) * jerk_range;
-    Reference ref = one_step_reference(start, jerk, kT);
+    Reference ref = landing_reference(start, jerk, kT);
     JerkFilter filter(kT, start);
     const Sample first = filter.step(ref, b);
     ++landed;
@@ -238,7 +238,7 @@ TEST(FilterProperties, OneStepReferenceCommandsItsJerk) {
   }
   EXPECT_EQ(wrong_jerk, 0);
   EXPECT_EQ(not_resting, 0);
-  std::printf("one-step references: %d landings, %d rests checked\n", landed, rested);
+  std::printf("landing references one period on: %d landings, %d rests checked\n", landed, rested);
   EXPECT_GT(rested, 50000);
 }
 
