@@ -65,13 +65,13 @@ double BoundsEstimator::speed_cap(const PathPoint& p, const TorqueAlongPath& t, 
   };
   for (Eigen::Index i = 0; i < dof_; ++i) {
     const double df = p.df[i], ddf = p.ddf[i], dddf = p.dddf[i];
-    const double a = t.a[i], b0 = t.b0[i], b2 = t.b2[i];
+    const double a = t.a[i], b0 = t.b0[i], b2 = t.b2[i], spread = t.spread[i];
     const double r0 = t.r0[i], r1 = t.r1[i], r1_ddu = t.r1_ddu[i], r3 = t.r3[i];
     using std::max;
     quadratic([&](double s, double) { return Condition{ddf, 0, lim.acceleration_max[i] - max(0.0, -df * s)}; });
     quadratic([&](double s, double) { return Condition{-ddf, 0, -lim.acceleration_min[i] - max(0.0, df * s)}; });
-    quadratic([&](double s, double) { return Condition{b2, 0, lim.torque_max[i] - b0 - max(0.0, -a * s)}; });
-    quadratic([&](double s, double) { return Condition{-b2, 0, b0 - lim.torque_min[i] - max(0.0, a * s)}; });
+    quadratic([&](double s, double) { return Condition{b2, 0, lim.torque_max[i] - spread - b0 - max(0.0, -a * s)}; });
+    quadratic([&](double s, double) { return Condition{-b2, 0, b0 - lim.torque_min[i] - spread - max(0.0, a * s)}; });
     cubic([&](double s, double w) {
       return Condition{dddf, max(0.0, -3 * ddf * s), lim.jerk_max[i] - std::abs(df) * w};
     });
@@ -106,7 +106,7 @@ BoundsEstimate BoundsEstimator::estimate(const PathPoint& p, double du, double d
                                          const JointLimits& lim, SpeedCap cap) const {
   const Eigen::Index n = dof_;
   if (p.df.size() != n || p.ddf.size() != n || p.dddf.size() != n || t.a.size() != n || t.b.size() != n ||
-      t.b_rate.size() != n || t.b0.size() != n || t.b2.size() != n || t.r0.size() != n || t.r1.size() != n ||
+      t.b_rate.size() != n || t.spread.size() != n || t.b0.size() != n || t.b2.size() != n || t.r0.size() != n || t.r1.size() != n ||
       t.r1_ddu.size() != n || t.r3.size() != n || lim.velocity_max.size() != n ||
       lim.acceleration_min.size() != n || lim.acceleration_max.size() != n || lim.jerk_min.size() != n ||
       lim.jerk_max.size() != n || lim.torque_min.size() != n || lim.torque_max.size() != n ||
@@ -125,7 +125,7 @@ BoundsEstimate BoundsEstimator::estimate(const PathPoint& p, double du, double d
   Interval acc{-options_.max_acceleration, options_.max_acceleration};
   for (Eigen::Index i = 0; i < n; ++i) {
     acc.intersect(p.df[i], p.ddf[i] * du * du, lim.acceleration_min[i], lim.acceleration_max[i]);
-    acc.intersect(t.a[i], t.b[i], lim.torque_min[i], lim.torque_max[i]);
+    acc.intersect(t.a[i], t.b[i], lim.torque_min[i] + t.spread[i], lim.torque_max[i] - t.spread[i]);
   }
   if (acc.lo <= acc.hi && acc.lo < 0 && acc.hi >= 0 && !acc.violated) {
     out.bounds.ddx_min = acc.lo;

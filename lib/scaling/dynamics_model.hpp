@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "path/path.hpp"
+#include "scaling/friction_feedback.hpp"
 
 namespace tss::scaling {
 
@@ -64,6 +65,9 @@ class DynamicsModel {
   // it, so the commanded torque carries it all the same; docs/tss.md#torque-along-the-path), or
   // null when they have none. By default the compensation.
   virtual const CoulombFriction* joint_friction() const { return coulomb_friction(); }
+  // The gains of the feedback that supplies the joint friction where it is not compensated
+  // (friction_feedback.hpp), or null: then the commanded torque carries it as it is.
+  virtual const FeedbackGains* friction_feedback() const { return nullptr; }
 };
 
 }  // namespace tss::scaling

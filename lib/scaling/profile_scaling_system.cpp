@@ -46,6 +46,25 @@ struct Landing {
   }
 };
 
+// When a catch-up onto u_d ends, from `gap` behind it [u] at `closing` [u/s] faster, u_d's
+// acceleration `ddu_d` and the brake's deceleration `decel` held (jerk-free): u holds its speed
+// until the gap is what the brake closes, gap = w^2 / (2 (decel + ddu_d)) with w the closing speed
+// then, and brakes. (Counting the brake from now instead put its end 12 ms into a 45 ms
+// catch-up on puma560-torque, where S- was 13 % wider than at its true end, and u passed u_d.)
+double catch_up_time(double gap, double closing, double ddu_d, double decel) {
+  const double relative = decel + ddu_d;  // the closing speed's fall while braking
+  if (!(relative > 0)) return closing / decel;
+  double coast = 0;
+  const double spare = 2 * relative * std::max(gap, 0.0) - closing * closing;
+  if (spare > 0) {
+    // ddu_d decel t^2 - 2 closing decel t + spare = 0 at the brake's start t, its smaller root
+    // written without cancellation; no root when u_d pulls away faster than u closes.
+    const double discriminant = closing * closing * decel * decel - ddu_d * decel * spare;
+    if (discriminant >= 0) coast = spare / (closing * decel + std::sqrt(discriminant));
+  }
+  return coast + (closing - ddu_d * coast) / relative;
+}
+
 }  // namespace
 
 ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> path, DynamicsModel& dynamics,
@@ -69,25 +88,46 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   if (settings.look_ahead_points < 1) throw std::invalid_argument("ProfileScalingSystem: look_ahead_points < 1");
   torque_.resize(n);
   disturbance_.setZero(n);
+  held_friction_.setZero(n);
+  if (const FeedbackGains* gains = dynamics.friction_feedback(); gains != nullptr && table_.friction() != nullptr) {
+    loop_friction_ = FrictionFeedback(*gains, sample_time, static_cast<int>(std::ceil(kFrictionHorizon / sample_time)));
+  }
   held_disturbance_.setZero(n);
   surprise_.setZero(n);
   anticipated_held_back_ = reserve_.torque;
   surprise_decay_ = std::exp(-sample_time / kSurpriseTime);
   // At least this period's and the one before; the first holds the disturbance at the start, 0.
-  disturbance_history_.assign(static_cast<std::size_t>(std::max(2.0, std::ceil(kFollowTimeMax / sample_time))),
-                              Eigen::VectorXd::Zero(n));
+  follow_periods_max_ = static_cast<std::size_t>(std::max(1.0, std::ceil(kFollowTimeMax / sample_time)));
+  trust_periods_ = static_cast<std::size_t>(std::max(1.0, std::ceil(kTrustTime / sample_time)));
+  disturbance_history_.assign(std::max(follow_periods_max_, trust_periods_) + 1, Eigen::VectorXd::Zero(n));
   history_next_ = history_count_ = 1;
+  trusted_low_.setZero(n);
+  trusted_high_.setZero(n);
+  anticipated_low_.setZero(n);
+  anticipated_high_.setZero(n);
   adopt_limits(limits_.at(0.0));
 }
 
-void ProfileScalingSystem::narrow_torque_limits(const Eigen::VectorXd& disturbance, const Eigen::VectorXd& held_back,
-                                                JointLimits& narrowed) const {
+void ProfileScalingSystem::narrow_torque_limits(const Eigen::VectorXd& low, const Eigen::VectorXd& high,
+                                                const Eigen::VectorXd& held_back, JointLimits& narrowed) const {
   // The reserve and the measured disturbance narrow the torque range, never past its middle.
   const JointLimits& limits = *limits_in_force_;
   for (Eigen::Index i = 0; i < limits.torque_min.size(); ++i) {
-    const double mid = 0.5 * (limits.torque_min[i] + limits.torque_max[i]) - disturbance[i];
-    narrowed.torque_min[i] = std::min(mid, limits.torque_min[i] + held_back[i] - disturbance[i]);
-    narrowed.torque_max[i] = std::max(mid, limits.torque_max[i] - held_back[i] - disturbance[i]);
+    const double mid = 0.5 * (limits.torque_min[i] + limits.torque_max[i]) - 0.5 * (low[i] + high[i]);
+    narrowed.torque_min[i] = std::min(mid, limits.torque_min[i] + held_back[i] - low[i]);
+    narrowed.torque_max[i] = std::max(mid, limits.torque_max[i] - held_back[i] - high[i]);
+  }
+}
+
+void ProfileScalingSystem::trust_disturbance() {
+  // Toward a limit at once, away from it only once it has held for kTrustTime: the lowest and
+  // highest held disturbance over that time, this period's included.
+  const std::size_t size = disturbance_history_.size(), count = std::min(trust_periods_, history_count_);
+  trusted_low_ = trusted_high_ = held_disturbance_;
+  for (std::size_t k = 2; k <= count; ++k) {
+    const Eigen::VectorXd& d = disturbance_history_[(history_next_ + size - k) % size];
+    trusted_low_ = trusted_low_.cwiseMin(d);
+    trusted_high_ = trusted_high_.cwiseMax(d);
   }
 }
 
@@ -101,11 +141,12 @@ bool ProfileScalingSystem::inside_before_disturbance(const filter::State& now) {
   const double follow = filter_.sample_time() + acceleration_gap / jerk + speed_gap / std::max(-b.ddx_min, 1e-9);
   const auto periods = static_cast<std::size_t>(std::ceil(follow / filter_.sample_time()));
   // The newest entry is this period's (the state is outside with it): from the one before on.
-  const std::size_t back = std::min(periods, history_count_ - 1);
+  const std::size_t back = std::min({periods, follow_periods_max_, history_count_ - 1});
   const std::size_t size = disturbance_history_.size();
   for (std::size_t k = 2; k <= back + 1; ++k) {
-    narrow_torque_limits(disturbance_history_[(history_next_ + size - k) % size], reserve_.torque, lookback_);
-    if (inside(now, bounds_at(now, lookback_, kBoundsOnly, state_sample_).bounds)) return true;
+    const Eigen::VectorXd& then = disturbance_history_[(history_next_ + size - k) % size];
+    narrow_torque_limits(then, then, reserve_.torque, lookback_);
+    if (inside(now, bounds_at(now, lookback_, kBoundsOnly, state_sample_, FrictionAt::now).bounds)) return true;
   }
   return false;
 }
@@ -114,7 +155,7 @@ void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
   limits_in_force_ = &limits;
   effective_ = limits;
   ++effective_version_;
-  narrow_torque_limits(held_disturbance_, reserve_.torque, effective_);
+  narrow_torque_limits(trusted_low_, trusted_high_, reserve_.torque, effective_);
   for (Eigen::Index i = 0; i < limits.torque_min.size(); ++i) {
     const double rate = std::min(-limits.torque_rate_min[i], limits.torque_rate_max[i]);
     const double rate_reserve = std::min(reserve_.torque_rate[i], 0.9 * rate);
@@ -207,7 +248,7 @@ void ProfileScalingSystem::sample_at(double u, PathSample& into) {
   into.u = u;
 }
 
-void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample& into) {
+void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample& into, FrictionAt at) {
   sample_at(u, into);
   // The table's torque in the estimator's form (torque_model.hpp): tau = a u'' + b,
   // tau' = a u''' + b_rate, and the speed model anchored on this state.
@@ -217,9 +258,24 @@ void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample
   t.b2 = p.b;
   t.b = (p.b * du + p.d) * du + p.c;
   t.b_rate = (p.da + 2 * p.b) * (du * ddu) + ((p.db * du + p.dd) * du + p.dc) * du + p.d * ddu;
-  // The joints' Coulomb friction at the desired joint velocity and acceleration.
+  // The joints' Coulomb friction at the desired joint velocity and acceleration; at the current
+  // and the next state as the feedback supplies it then, and where a positive u'' would be back
+  // at zero (bounds_now) anywhere between what it supplies now and then.
+  t.spread.setZero();
   if (const CoulombFriction* friction = table_.friction()) {
-    friction->add_along_path(into.point, du, ddu, t.b, t.b_rate);
+    if (at == FrictionAt::steady || !loop_friction_.active()) {
+      friction->add_along_path(into.point, du, ddu, t.b, t.b_rate);
+    } else {
+      for (Eigen::Index i = 0; i < t.b.size(); ++i) {
+        const double f = friction->at(i, into.point.df[i] * du);
+        const FrictionFeedback::Share share = at == FrictionAt::next ? loop_friction_.next(i, held_friction_[i], f)
+                                              : at == FrictionAt::now ? loop_friction_.now(i, f)
+                                                                      : loop_friction_.now(i, f, release_periods_);
+        t.b[i] += 0.5 * (share.low + share.high);
+        t.spread[i] = 0.5 * (share.high - share.low);
+        t.b_rate[i] += share.rate;
+      }
+    }
   }
   t.b0 = t.b - p.b * (du * du);
   t.r3 = p.db;
@@ -229,13 +285,13 @@ void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample
 }
 
 BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double ddu, const JointLimits& limits,
-                                                  BoundsEstimator::SpeedCap cap, PathSample& into) {
-  torque_at(u, du, ddu, into);
+                                                  BoundsEstimator::SpeedCap cap, PathSample& into, FrictionAt friction) {
+  torque_at(u, du, ddu, into, friction);
   return estimator_.estimate(into.point, du, ddu, torque_, limits, cap);
 }
 
 double ProfileScalingSystem::speed_cap_at(double u, double du, const JointLimits& limits) {
-  torque_at(u, du, 0.0, elsewhere_sample_);
+  torque_at(u, du, 0.0, elsewhere_sample_, FrictionAt::steady);
   return estimator_.speed_cap_at(elsewhere_sample_.point, torque_, limits);
 }
 
@@ -306,16 +362,17 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
 }
 
 BoundsEstimate ProfileScalingSystem::bounds_at(const filter::State& state, const JointLimits& limits,
-                                               BoundsEstimator::SpeedCap cap, PathSample& into) {
+                                               BoundsEstimator::SpeedCap cap, PathSample& into, FrictionAt friction) {
   BoundsEstimate estimate = intervals_at(std::clamp(state.x, 0.0, path_->length()), std::max(state.dx, 0.0),
-                                         state.ddx, limits, cap, into);
+                                         state.ddx, limits, cap, into, friction);
   estimate.bounds.dx_max = estimate.velocity_bound;  // the high-speed cap is in the profile
   return estimate;
 }
 
 filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   const double u = std::clamp(now.x, 0.0, path_->length()), du = std::max(now.dx, 0.0), ddu = now.ddx;
-  const BoundsEstimate estimate = bounds_at(now, effective_, BoundsEstimator::SpeedCap::compute, state_sample_);
+  const BoundsEstimate estimate =
+      bounds_at(now, effective_, BoundsEstimator::SpeedCap::compute, state_sample_, FrictionAt::now);
   at_state_ = estimate.bounds;
   status_ = estimate.status;
   filter::Bounds bounds = estimate.bounds;
@@ -325,7 +382,10 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
     const double release = ddu / -bounds.dddx_min;
     const double du_later = du + ddu * release / 2;
     const double u_later = std::min(path_->length(), u + (du + du_later) / 2 * release);
-    const BoundsEstimate later = intervals_at(u_later, du_later, 0.0, effective_, kBoundsOnly, elsewhere_sample_);
+    // (With the friction the feedback supplies over that time: it moved S+ faster than u'' came down.)
+    release_periods_ = static_cast<int>(std::ceil(release / filter_.sample_time()));
+    const BoundsEstimate later =
+        intervals_at(u_later, du_later, 0.0, effective_, kBoundsOnly, elsewhere_sample_, FrictionAt::release);
     bounds.ddx_max = std::max(0.0, std::min(bounds.ddx_max, later.bounds.ddx_max));
   }
   // The target of the speed reference (next()): the speed the path allows from here. The node
@@ -375,7 +435,10 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     const double alpha = std::min(1.0, filter_.sample_time() / reserve_.disturbance_time);
     for (Eigen::Index i = 0; i < disturbance_.size(); ++i) {
       double model = last_torque.torque(i, last_du, last_state_.ddx);
-      if (friction != nullptr) model += friction->at(i, state_sample_.point.df[i] * last_du);
+      if (friction != nullptr) {
+        model += loop_friction_.active() ? loop_friction_.now(i, held_friction_[i]).torque
+                                         : friction->at(i, state_sample_.point.df[i] * last_du);
+      }
       disturbance_[i] += alpha * (input.previous_torque[i] - model - disturbance_[i]);
       // The limits move with it only where it leaves the play of +- the reserve: the noise's
       // feedback, which the reserve covers, then does not move the bounds the filter rides.
@@ -391,20 +454,29 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     // effective_, anticipated_ and the last period's differ in their torque limits only (plan()
     // made them equal; the narrowing moves nothing else, and writes them whole): the last
     // period's torque limits are swapped out, not the whole limits copied.
+    disturbance_history_[history_next_] = held_disturbance_;
+    history_next_ = (history_next_ + 1) % disturbance_history_.size();
+    history_count_ = std::min(history_count_ + 1, disturbance_history_.size());
+    // A disturbance that takes the torque away from a limit is trusted only once it has held for
+    // kTrustTime: a friction flip that the feedback supplies later than its model says showed as
+    // such a disturbance, which vanished while the TSS used it (puma560-torque2x, joint 1).
+    trust_disturbance();
     effective_.torque_min.swap(last_effective_.torque_min);
     effective_.torque_max.swap(last_effective_.torque_max);
-    narrow_torque_limits(held_disturbance_, reserve_.torque, effective_);
+    narrow_torque_limits(trusted_low_, trusted_high_, reserve_.torque, effective_);
     if (!same_bits(effective_.torque_min, last_effective_.torque_min) ||
         !same_bits(effective_.torque_max, last_effective_.torque_max)) {
       ++effective_version_;
     }
-    disturbance_history_[history_next_] = held_disturbance_;
-    history_next_ = (history_next_ + 1) % disturbance_history_.size();
-    history_count_ = std::min(history_count_ + 1, disturbance_history_.size());
+    // The friction the feedback supplies, a period on: the friction at the last state's joint
+    // velocities acted over it.
+    if (loop_friction_.active()) loop_friction_.step(held_friction_);
     anticipated_.torque_min.swap(last_anticipated_.torque_min);
     anticipated_.torque_max.swap(last_anticipated_.torque_max);
     anticipated_held_back_ = reserve_.torque + surprise_;
-    narrow_torque_limits(next_disturbance_, anticipated_held_back_, anticipated_);
+    anticipated_low_ = trusted_low_.cwiseMin(next_disturbance_);
+    anticipated_high_ = trusted_high_.cwiseMax(next_disturbance_);
+    narrow_torque_limits(anticipated_low_, anticipated_high_, anticipated_held_back_, anticipated_);
     // The profile assumed the disturbance of when it was made, for the rest of the path: made
     // again once it has moved by kReplanShare of a torque limit.
     // At most once per kReplanInterval, which bounds its cost on average.
@@ -421,6 +493,12 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   }
   last_state_ = now;
   filter::Bounds bounds = bounds_now(now);
+  if (loop_friction_.active()) {
+    const CoulombFriction& friction = *table_.friction();
+    for (Eigen::Index i = 0; i < held_friction_.size(); ++i) {
+      held_friction_[i] = friction.at(i, state_sample_.point.df[i] * std::max(now.dx, 0.0));
+    }
+  }
   const BoundsStatus status = status_;
   recovering_ = recovering_ && !inside(now, at_state_);
   // Outside its intervals, but inside them with the disturbance the last period's anticipation
@@ -429,8 +507,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // measured since moved them past the state faster than the jerk bound lets the state follow
   // (a joint held by stiction, say). A declared recovery too, until the state is inside again.
   disturbed_ = !recovering_ && !inside(now, at_state_) &&
-               (disturbed_ || inside(now, bounds_at(now, last_anticipated_, kBoundsOnly, state_sample_).bounds) ||
-                inside(now, bounds_at(now, planned_, kBoundsOnly, state_sample_).bounds) ||
+               (disturbed_ || inside(now, bounds_at(now, last_anticipated_, kBoundsOnly, state_sample_, FrictionAt::now).bounds) ||
+                inside(now, bounds_at(now, planned_, kBoundsOnly, state_sample_, FrictionAt::now).bounds) ||
                 inside_before_disturbance(now));
 
   // Toward u_d, kBrakeEndShare of S- as it will be where a brake onto u_d ends: S- tightens as the
@@ -441,13 +519,14 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // again with the S- found there.
   double desired_ddu_min = bounds.ddx_min;
   const double du = std::max(now.dx, 0.0);
-  double decel = -bounds.ddx_min;
+  double decel = -bounds.ddx_min, brake_end_time = 0;
   for (int pass = 0; pass < kBrakeEndPasses && du > input.desired.du; ++pass) {
-    const double brake_time = (du - input.desired.du) / decel;
-    const double end_speed = std::clamp(input.desired.du + input.desired.ddu * brake_time, 0.0, du);
-    const double distance = (du * du - end_speed * end_speed) / (2 * decel);
-    const BoundsEstimate end = intervals_at(std::clamp(now.x + distance, 0.0, path_->length()), end_speed, 0.0,
-                                            effective_, kBoundsOnly, elsewhere_sample_);
+    brake_end_time = catch_up_time(input.desired.u - now.x, du - input.desired.du, input.desired.ddu, decel);
+    const double t = brake_end_time;
+    const double end_speed = std::clamp(input.desired.du + input.desired.ddu * t, 0.0, du);
+    const double end_u = std::max(now.x, input.desired.u + (input.desired.du + input.desired.ddu * t / 2) * t);
+    const BoundsEstimate end = intervals_at(std::clamp(end_u, 0.0, path_->length()), end_speed, 0.0, effective_,
+                                            kBoundsOnly, elsewhere_sample_);
     desired_ddu_min = std::max(desired_ddu_min, std::min(now.ddx, kBrakeEndShare * end.bounds.ddx_min));
     decel = -end.bounds.ddx_min;
   }
@@ -455,12 +534,14 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // (u_d''' < 0) would put u_d behind the landing. So the reference is the parabola that
   // osculates u_d where the filter's three-sample landing ends, taken back to now: on u_d, the
   // landing is then u_d's own jerk (before, u rode |u_d'''| T^3 ahead of it). While u catches up
-  // from behind, the reference also takes the acceleration u_d will have when the brake ends.
+  // from behind, the landing ends when the brake onto u_d does: the parabola osculates u_d there
+  // (before, with u_d's acceleration there only, u passed u_d by |u_d'''| t^3 / 6 of the brake's
+  // time t: 2.8e-4 on puma560-torque).
   filter::Reference desired{input.desired.u, input.desired.du, input.desired.ddu};
   if (input.desired.dddu < 0) {
     desired = filter::landing_reference({input.desired.u, input.desired.du, input.desired.ddu}, input.desired.dddu,
                                         3 * filter_.sample_time());
-    if (now.x < input.desired.u && du > input.desired.du) desired.ddr += input.desired.dddu * (du - input.desired.du) / decel;
+    if (now.x < input.desired.u && du > input.desired.du) desired.ddr += input.desired.dddu * brake_end_time;
   }
   if (rest_version_ != effective_version_) {
     rest_ddu_min_ = intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly, elsewhere_sample_).bounds.ddx_min;
@@ -497,7 +578,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     }
     if (recovering_ || attempt == kAnticipationSteps) break;
     const filter::State& then = chosen_filter.state();
-    const filter::Bounds there = bounds_at(then, anticipated_, kBoundsOnly, next_state_sample_).bounds;
+    const filter::Bounds there = bounds_at(then, anticipated_, kBoundsOnly, next_state_sample_, FrictionAt::next).bounds;
     if (inside(then, there)) break;
     // Each narrowing aims at the landing whose own intervals hold it (a fixed point: the bound
     // there moves with where the state lands), solved by secants through the attempts so far.

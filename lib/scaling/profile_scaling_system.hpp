@@ -43,6 +43,7 @@
 #include "path/path.hpp"
 #include "scaling/bounds_estimator.hpp"
 #include "scaling/dynamics_model.hpp"
+#include "scaling/friction_feedback.hpp"
 #include "scaling/joint_limits.hpp"
 #include "scaling/limit_schedule.hpp"
 #include "scaling/path_dynamics.hpp"
@@ -86,8 +87,11 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // Whether the state would lie inside its intervals with a disturbance measured within the time
   // the jerk bound needs to bring it there (BoundsStatus::disturbed).
   bool inside_before_disturbance(const filter::State& now);
-  void narrow_torque_limits(const Eigen::VectorXd& disturbance, const Eigen::VectorXd& held_back,
+  // (low toward torque_min, high toward torque_max.)
+  void narrow_torque_limits(const Eigen::VectorXd& low, const Eigen::VectorXd& high, const Eigen::VectorXd& held_back,
                             JointLimits& narrowed) const;
+  // trusted_low_, trusted_high_ from the history.
+  void trust_disturbance();
   // The path and the table at one u, kept with that u: an evaluation at the same u, bit for
   // bit, is read back instead of made again (docs/tss.md#online).
   struct PathSample {
@@ -98,20 +102,25 @@ class ProfileScalingSystem final : public path::ParameterSource {
   };
   // Makes `into` hold the evaluations at u: swapped in from the sample that holds them, or made.
   void sample_at(double u, PathSample& into);
+  // Which joint friction a torque carries: as it is at the joint velocity (steady: along the path
+  // ahead), or as the feedback supplies it (loop_friction_) at the current state, the next one,
+  // or anywhere within the next release_periods_ (where u'' > 0 would be back at zero).
+  enum class FrictionAt { steady, now, next, release };
   // The table's torque at a state in the estimator's form, into torque_, with `into` made to
   // hold u (sample_at).
-  void torque_at(double u, double du, double ddu, PathSample& into);
+  void torque_at(double u, double du, double ddu, PathSample& into, FrictionAt friction);
   // Step 1 at a state: the estimator's intervals with the torque of the table, for the given
   // limits; with kBoundsOnly, R+ is the velocity bound (the high-speed cap is not computed).
   BoundsEstimate intervals_at(double u, double du, double ddu, const JointLimits& limits,
-                              BoundsEstimator::SpeedCap cap, PathSample& into);
+                              BoundsEstimator::SpeedCap cap, PathSample& into,
+                              FrictionAt friction = FrictionAt::steady);
   static constexpr BoundsEstimator::SpeedCap kBoundsOnly = BoundsEstimator::SpeedCap::skip;
   // The estimator's high-speed cap alone at (u, u') [u/s].
   double speed_cap_at(double u, double du, const JointLimits& limits);
   // The intervals of u', u'', u''' at a state, which (2.11) asks it to lie in: intervals_at with
   // R+ the velocity bound (the high-speed cap is in the profile).
   BoundsEstimate bounds_at(const filter::State& state, const JointLimits& limits, BoundsEstimator::SpeedCap cap,
-                           PathSample& into);
+                           PathSample& into, FrictionAt friction);
   // Step 1 at the filter's current state: bounds_at (kept in at_state_), with S+ also where u''
   // would be back at zero; and the target speed there.
   filter::Bounds bounds_now(const filter::State& now);
@@ -146,6 +155,13 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // anticipation checked last (the next period's state when that step is taken), and elsewhere.
   PathSample state_sample_, next_state_sample_, elsewhere_sample_;
   TorqueAlongPath torque_;
+  // The joint friction as the commanded torque carries it where the feedback supplies it
+  // (inactive where the controller compensates it or the joints have none), and the friction at
+  // the current state's joint velocities, held over the coming period [N m].
+  FrictionFeedback loop_friction_;
+  Eigen::VectorXd held_friction_;
+  static constexpr double kFrictionHorizon = 0.05;  // the longest release looked through [s]
+  int release_periods_ = 0;
   BoundsStatus status_ = BoundsStatus::ok;  // of the last period, reported in next()
   bool recovering_ = false;
   bool disturbed_ = false;  // BoundsStatus::disturbed, until the state is inside again
@@ -155,6 +171,12 @@ class ProfileScalingSystem final : public path::ParameterSource {
   std::size_t history_next_ = 0, history_count_ = 0;
   JointLimits lookback_;
   static constexpr double kFollowTimeMax = 0.03;  // [s]
+  std::size_t follow_periods_max_ = 1;
+  // The disturbance each torque limit is narrowed with: toward it the held one, away from it the
+  // least over the last kTrustTime [N m]; for the anticipation, with next_disturbance_ too.
+  Eigen::VectorXd trusted_low_, trusted_high_, anticipated_low_, anticipated_high_;
+  static constexpr double kTrustTime = 0.06;  // [s]
+  std::size_t trust_periods_ = 1;
   double target_speed_ = 0;    // of the speed reference [u/s]
   double target_ddu_now_ = 0;  // its acceleration along the path at the current u [u/s^2]
   // The u'' whose rise the target allows for: an envelope of the state's [u/s^2].
@@ -167,7 +189,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // Share of the current S-, U- that the brake in the target speed assumes.
   static constexpr double kBrakeShare = 0.8;
   // Share of S- (at rest at u_f, or where a brake onto u_d ends) that those brakes are planned with.
-  static constexpr double kBrakeEndShare = 0.98;
+  static constexpr double kBrakeEndShare = 0.9;
   // S- at rest at u_f, a function of effective_ alone: made for effective_version_ rest_version_
   // (0: not made).
   double rest_ddu_min_ = 0;

@@ -15,7 +15,7 @@ void ControllerState::resize(Eigen::Index dof) {
 }
 
 void TorqueAlongPath::resize(Eigen::Index dof) {
-  for (Eigen::VectorXd* v : {&a, &b, &b_rate, &b0, &b2, &r0, &r1, &r1_ddu, &r3}) v->setZero(dof);
+  for (Eigen::VectorXd* v : {&a, &b, &b_rate, &spread, &b0, &b2, &r0, &r1, &r1_ddu, &r3}) v->setZero(dof);
 }
 
 TorqueAlongPathBuilder::TorqueAlongPathBuilder(Eigen::Index dof) : dof_(dof) {

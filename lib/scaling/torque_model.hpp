@@ -55,6 +55,9 @@ struct ControllerState {
 
 struct TorqueAlongPath {
   Eigen::VectorXd a, b, b_rate;              // at the current state
+  // >= 0: the torque may lie anywhere within b +- spread, at the state and along the speed model
+  // (a friction the feedback supplies over the coming periods; 0 for the reactive method) [N m].
+  Eigen::VectorXd spread;
   Eigen::VectorXd b0, b2, r0, r1, r1_ddu, r3;  // speed model for the high-speed cap
 
   void resize(Eigen::Index dof);

@@ -8,7 +8,9 @@ ControllerDynamics::ControllerDynamics(const mjModel& plant_model, const control
       h_(Eigen::VectorXd::Zero(controller_.dof())),
       zero_(Eigen::VectorXd::Zero(controller_.dof())),
       friction_{controller_.friction_torque(), controller_.friction_velocity()},
-      joint_friction_{controller_.joint_friction(), controller_.friction_velocity()} {}
+      joint_friction_{controller_.joint_friction(), controller_.friction_velocity()},
+      gains_{Eigen::Map<const Eigen::VectorXd>(settings.kp.data(), static_cast<Eigen::Index>(settings.kp.size())),
+             Eigen::Map<const Eigen::VectorXd>(settings.kd.data(), static_cast<Eigen::Index>(settings.kd.size()))} {}
 
 void ControllerDynamics::mass_matrix(const Eigen::VectorXd& q, Eigen::MatrixXd& M) {
   controller_.dynamics(q, zero_, M, h_);

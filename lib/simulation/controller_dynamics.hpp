@@ -24,6 +24,9 @@ class ControllerDynamics final : public scaling::DynamicsModel {
   const scaling::CoulombFriction* joint_friction() const override {
     return joint_friction_.torque.isZero() ? nullptr : &joint_friction_;
   }
+  const scaling::FeedbackGains* friction_feedback() const override {
+    return joint_friction_.torque.isZero() || !friction_.torque.isZero() ? nullptr : &gains_;
+  }
 
  private:
   control::InverseDynamicsController controller_;  // its own mjData: the plant's controller is untouched
@@ -31,6 +34,7 @@ class ControllerDynamics final : public scaling::DynamicsModel {
   Eigen::VectorXd h_, zero_;
   scaling::CoulombFriction friction_;        // the controller's compensation
   scaling::CoulombFriction joint_friction_;  // the model's joint friction, compensated or not
+  scaling::FeedbackGains gains_;             // K_P, K_D
 };
 
 }  // namespace tss::simulation

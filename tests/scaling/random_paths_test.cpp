@@ -30,8 +30,8 @@ namespace {
 
 constexpr int kCasesPerArm = 70;
 // Samples outside the reported bounds that the TSS did not declare, over an arm's 70 runs
-// (measured: planar2 0, PUMA 560 1, iiwa 7 2; the target is 0).
-constexpr long kUndeclaredSamples = 5;
+// (measured: planar2 0, PUMA 560 0, iiwa 7 2; the target is 0).
+constexpr long kUndeclaredSamples = 2;
 
 struct Worst {
   double kinematic = 0, torque = 0, lead = 0;
