@@ -62,27 +62,57 @@ InverseDynamicsController::InverseDynamicsController(const mjModel& plant_model,
   work_ = Eigen::VectorXd::Zero(n);
 }
 
-void InverseDynamicsController::evaluate_state(const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
+void InverseDynamicsController::evaluate_position(const Eigen::VectorXd& q) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   // MuJoCo's stages are functions of qpos (and qvel) alone: at the same values, bit for bit, they
   // are not run again. The path's table asks for M and the bias at three velocities per point
   // (docs/tss.md#torque-along-the-path); the loop's estimate moves every period and runs them all.
   const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(m->nv);
-  const bool same_q = evaluated_ && std::memcmp(d->qpos, q.data(), bytes) == 0;
-  if (same_q && std::memcmp(d->qvel, dq.data(), bytes) == 0) return;
+  if (position_valid_ && std::memcmp(d->qpos, q.data(), bytes) == 0) return;
+  std::memcpy(d->qpos, q.data(), bytes);
+  // Only the stages M and the bias need: no collisions, constraints or actuation.
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_crb(m, d);  // d->qM, armature included
+  position_valid_ = true;
+  velocity_valid_ = false;
+}
+
+void InverseDynamicsController::evaluate_state(const Eigen::VectorXd& q, const Eigen::VectorXd& dq) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  evaluate_position(q);
+  const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(m->nv);
+  if (velocity_valid_ && std::memcmp(d->qvel, dq.data(), bytes) == 0) return;
   std::memcpy(d->qvel, dq.data(), bytes);
-  if (!same_q) {
-    std::memcpy(d->qpos, q.data(), bytes);
-    // Only the stages M and the bias need: no collisions, constraints or actuation.
-    mj_kinematics(m, d);
-    mj_comPos(m, d);
-    mj_crb(m, d);  // d->qM, armature included
-  }
-  evaluated_ = true;
   mj_comVel(m, d);  // velocity-dependent quantities used by mj_rne
   mj_rne(m, d, 0, bias_.data());
   for (int i = 0; i < m->nv; ++i) bias_[i] += m->dof_damping[i] * dq[i];
+  velocity_valid_ = true;
+}
+
+void InverseDynamicsController::dynamics_both_ways(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                                   Eigen::MatrixXd& M, Eigen::VectorXd& h_rest,
+                                                   Eigen::VectorXd& h_forward, Eigen::VectorXd& h_backward) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  evaluate_position(q);
+  mj_fullM(m, M.data(), d->qM);  // row-major; M is symmetric
+  // At rest mj_comVel would leave the body velocities and cdof_dot zero: set so.
+  mju_zero(d->qvel, m->nv);
+  mju_zero(d->cvel, 6 * m->nbody);
+  mju_zero(d->cdof_dot, 6 * m->nv);
+  mj_rne(m, d, 0, h_rest.data());
+  std::memcpy(d->qvel, v.data(), sizeof(double) * static_cast<std::size_t>(m->nv));
+  mj_comVel(m, d);
+  mj_rne(m, d, 0, bias_.data());
+  for (int i = 0; i < m->nv; ++i) {
+    h_backward[i] = bias_[i] + m->dof_damping[i] * -v[i];
+    bias_[i] += m->dof_damping[i] * v[i];
+  }
+  h_forward = bias_;
+  velocity_valid_ = true;
 }
 
 void InverseDynamicsController::multiply_inertia(const Eigen::VectorXd& v, Eigen::VectorXd& result) const {

@@ -36,6 +36,13 @@ class InverseDynamicsController {
   void dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, Eigen::MatrixXd& M,
                 Eigen::VectorXd& h);
 
+  // M^(q) and h^ at dq = 0, v and -v (scaling::DynamicsModel::mass_and_bias_both_ways), bit for
+  // bit those of dynamics(), with the position stages and one velocity pass: h^ less its damping
+  // is even in dq (each of its terms has two velocity factors or none), and at rest there is no
+  // velocity stage to run.
+  void dynamics_both_ways(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::MatrixXd& M,
+                          Eigen::VectorXd& h_rest, Eigen::VectorXd& h_forward, Eigen::VectorXd& h_backward);
+
   // The unsaturated torque written along the path at (u, u'), as an affine function of u'':
   //   tau = a u'' + b,  a = M^ f',
   //   b = M^ (f'' u'^2 + K_D (f' u' - q^') + K_P (f - q^)) + h^(q^, q^'),
@@ -64,6 +71,7 @@ class InverseDynamicsController {
   // Runs MuJoCo's position and velocity stages needed for M^ and h^ at (q, dq), fills bias_;
   // those already run at the same q (and dq), bit for bit, are not run again.
   void evaluate_state(const Eigen::VectorXd& q, const Eigen::VectorXd& dq);
+  void evaluate_position(const Eigen::VectorXd& q);  // the position stages of evaluate_state
   void multiply_inertia(const Eigen::VectorXd& v, Eigen::VectorXd& result) const;
 
   mujoco_model::ModelPtr model_;
@@ -74,7 +82,8 @@ class InverseDynamicsController {
   Eigen::VectorXd friction_;  // f_i [N m]: the model's frictionloss, or 0 without compensation
   Eigen::VectorXd joint_friction_;  // the model's frictionloss [N m]
   double friction_velocity_ = 0.02;
-  bool evaluated_ = false;  // data_ holds the stages at its qpos, qvel
+  bool position_valid_ = false;  // data_ holds the position stages at its qpos
+  bool velocity_valid_ = false;  // and the velocity stages at its qvel, bias_ = h^ there
 };
 
 }  // namespace tss::control

@@ -64,6 +64,20 @@ class DynamicsModel {
   // it, so the commanded torque carries it all the same; docs/tss.md#torque-along-the-path), or
   // null when they have none. By default the compensation.
   virtual const CoulombFriction* joint_friction() const { return coulomb_friction(); }
+
+  // M(q) and h at q' = 0, v and -v, what the table along the path needs at each node
+  // (docs/tss.md#torque-along-the-path); the same values as mass_matrix and bias, bit for bit.
+  // By default those four calls; an engine may share their work.
+  virtual void mass_and_bias_both_ways(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::MatrixXd& M,
+                                       Eigen::VectorXd& h_rest, Eigen::VectorXd& h_forward,
+                                       Eigen::VectorXd& h_backward) {
+    mass_matrix(q, M);
+    h_forward.setZero();  // the velocities handed in, so that nothing allocates
+    bias(q, h_forward, h_rest);
+    h_forward = -v;
+    bias(q, h_forward, h_backward);
+    bias(q, v, h_forward);
+  }
 };
 
 }  // namespace tss::scaling

@@ -34,16 +34,14 @@ PathDynamicsTable::PathDynamicsTable(const path::Path& path, DynamicsModel& mode
   for (Eigen::MatrixXd* m : {&a_, &b_, &d_, &c_}) m->setZero(n, nodes);
   path::PathPoint p(n);
   Eigen::MatrixXd M(n, n);
-  Eigen::VectorXd zero = Eigen::VectorXd::Zero(n), g(n), h_forward(n), h_backward(n), minus_df(n);
+  Eigen::VectorXd g(n), h_forward(n), h_backward(n);
   for (Eigen::Index i = 0; i < nodes; ++i) {
     path.evaluate(spacing_ * static_cast<double>(i), p);
-    model.mass_matrix(p.f, M);
-    model.bias(p.f, zero, g);
-    model.bias(p.f, p.df, h_forward);  // C(f, f') f' + D f' + g
-    minus_df = -p.df;
-    model.bias(p.f, minus_df, h_backward);  // C(f, f') f' - D f' + g
-    a_.col(i) = M * p.df;
-    b_.col(i) = M * p.ddf + (h_forward + h_backward) / 2 - g;
+    // h_forward = C(f, f') f' + D f' + g, h_backward = C(f, f') f' - D f' + g.
+    model.mass_and_bias_both_ways(p.f, p.df, M, g, h_forward, h_backward);
+    a_.col(i).noalias() = M * p.df;
+    b_.col(i).noalias() = M * p.ddf;
+    b_.col(i) = b_.col(i) + (h_forward + h_backward) / 2 - g;
     d_.col(i) = (h_forward - h_backward) / 2;
     c_.col(i) = g;
   }

@@ -6,9 +6,10 @@
 // (Coriolis quadratic in q', viscous damping D linear), is
 //   tau(u, u', u'') = a(u) u'' + b(u) u'^2 + d(u) u' + c(u),
 //   a = M f',  b = M f'' + C(f, f') f',  d = D f',  c = g(f).
-// These are functions of u alone, so they are evaluated on a uniform grid of u once (one
-// mass_matrix and three bias evaluations per node) and interpolated by cubic Hermite pieces
-// whose node slopes are central differences of the node values. Differentiating in time:
+// These are functions of u alone, so they are evaluated on a uniform grid of u once (M and h at
+// three velocities per node, DynamicsModel::mass_and_bias_both_ways) and interpolated by cubic
+// Hermite pieces whose node slopes are central differences of the node values. Differentiating
+// in time:
 //   tau' = a u''' + (a' + 2 b) u' u'' + b' u'^3 + d' u'^2 + d u'' + c' u'.
 // So torque and torque rate at the commanded (noise-free) state cost a table look-up, and tau'
 // is affine in u''' with coefficient a: exact bounds on u''' without finite differences of

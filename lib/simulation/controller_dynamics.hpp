@@ -18,6 +18,11 @@ class ControllerDynamics final : public scaling::DynamicsModel {
   void bias(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, Eigen::VectorXd& h) override;
   void inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
                         Eigen::VectorXd& tau) override;
+  void mass_and_bias_both_ways(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::MatrixXd& M,
+                               Eigen::VectorXd& h_rest, Eigen::VectorXd& h_forward,
+                               Eigen::VectorXd& h_backward) override {
+    controller_.dynamics_both_ways(q, v, M, h_rest, h_forward, h_backward);
+  }
   const scaling::CoulombFriction* coulomb_friction() const override {
     return friction_.torque.isZero() ? nullptr : &friction_;
   }

@@ -1,6 +1,6 @@
 add_executable(tss_simulation_tests
   manipulator_run_test.cpp faults_test.cpp own_model_test.cpp torque_disturbance_test.cpp holding_torque_test.cpp
-  feedback_share_test.cpp)
+  feedback_share_test.cpp path_dynamics_table_test.cpp)
 target_link_libraries(tss_simulation_tests PRIVATE tss_simulation tss_test_scenario_files GTest::gtest_main)
 gtest_discover_tests(tss_simulation_tests)
 
