@@ -34,6 +34,10 @@ InverseDynamicsController::InverseDynamicsController(const mjModel& plant_model,
   model_->nstack = 1000 + 100 * (model_->nv + model_->nbody);
   data_ = mujoco_model::make_data(*model_);
   mj_setConst(model_.get(), data_.get());
+  // Nor are geoms and sites placed: M and the bias do not read them, and mj_kinematics placed
+  // them on every evaluation, about a sixth of its time on the iiwa 7 (docs/tss.md#start-up-cost).
+  model_->ngeom = 0;
+  model_->nsite = 0;
 
   kp_ = Eigen::Map<const Eigen::VectorXd>(settings.kp.data(), n);
   kd_ = Eigen::Map<const Eigen::VectorXd>(settings.kd.data(), n);

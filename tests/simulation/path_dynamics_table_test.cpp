@@ -1,13 +1,15 @@
 // The table along the path (scaling/path_dynamics.hpp) on the controller's model takes M and h at
-// three velocities per node in one call (ControllerDynamics::mass_and_bias_both_ways, one velocity
-// pass; docs/tss.md#start-up-cost). Against the plain evaluation, M from mass_matrix and h from
-// bias at 0, +f' and -f' on a model of its own, at every node of every scaled manipulator
+// three velocities per node in one call (ControllerDynamics::mass_and_bias_both_ways: one velocity
+// pass, and a model copy whose geoms and sites are not placed; docs/tss.md#start-up-cost). Against
+// the plain evaluation, MuJoCo's position stages, mj_comVel and mj_rne run for M and for h at 0,
+// +f' and -f' each on a copy of the model of its own, at every node of every scaled manipulator
 // scenario of the repository (planar2, PUMA 560, iiwa 7): every entry the same value (a signed
 // zero aside; the largest relative difference is printed).
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -15,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mujoco_model/mujoco_ptr.hpp"
 #include "scaling/path_dynamics.hpp"
 #include "scenario/yaml_map.hpp"
 #include "simulation/controller_dynamics.hpp"
@@ -23,7 +26,38 @@
 namespace tss::test {
 namespace {
 
-TEST(PathDynamicsTable, OneVelocityPassGivesThePlainEvaluationsValues) {
+// The controller's M^ and h^ (control/inverse_dynamics_controller.hpp) with every stage run on
+// every call: the plant's model with the masses scaled as the controller scales them.
+class PlainModel {
+ public:
+  PlainModel(const mjModel& plant, double mass_scale) : m_(mujoco_model::copy_model(plant)) {
+    for (int b = 1; b < m_->nbody; ++b) {
+      m_->body_mass[b] *= mass_scale;
+      for (int k = 0; k < 3; ++k) m_->body_inertia[3 * b + k] *= mass_scale;
+    }
+    d_ = mujoco_model::make_data(*m_);
+    mj_setConst(m_.get(), d_.get());
+  }
+
+  void evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, Eigen::MatrixXd& M, Eigen::VectorXd& h) {
+    const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(m_->nv);
+    std::memcpy(d_->qpos, q.data(), bytes);
+    std::memcpy(d_->qvel, dq.data(), bytes);
+    mj_kinematics(m_.get(), d_.get());
+    mj_comPos(m_.get(), d_.get());
+    mj_crb(m_.get(), d_.get());
+    mj_comVel(m_.get(), d_.get());
+    mj_rne(m_.get(), d_.get(), 0, h.data());
+    for (int i = 0; i < m_->nv; ++i) h[i] += m_->dof_damping[i] * dq[i];
+    mj_fullM(m_.get(), M.data(), d_->qM);
+  }
+
+ private:
+  mujoco_model::ModelPtr m_;
+  mujoco_model::DataPtr d_;
+};
+
+TEST(PathDynamicsTable, LeanEvaluationGivesThePlainEvaluationsValues) {
   double worst = 0;
   long differing = 0, entries = 0;
   std::set<std::string> arms;
@@ -34,7 +68,8 @@ TEST(PathDynamicsTable, OneVelocityPassGivesThePlainEvaluationsValues) {
     arms.insert(name.substr(0, name.find('-')));
     const Eigen::Index n = s.dof();
     const int intervals = s.scaling_settings.profile_intervals;
-    simulation::ControllerDynamics fast(*s.model, s.controller), plain(*s.model, s.controller);
+    simulation::ControllerDynamics fast(*s.model, s.controller);
+    PlainModel plain(*s.model, s.controller.mass_scale);
     const scaling::PathDynamicsTable table(*s.path, fast, intervals);
     scaling::PathTorque t(n);
     path::PathPoint p(n);
@@ -43,10 +78,9 @@ TEST(PathDynamicsTable, OneVelocityPassGivesThePlainEvaluationsValues) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
     for (int i = 0; i <= intervals; ++i) {
       s.path->evaluate(table.node(i), p);
-      plain.mass_matrix(p.f, M);
-      plain.bias(p.f, zero, g);
-      plain.bias(p.f, p.df, h_forward);
-      plain.bias(p.f, -p.df, h_backward);
+      plain.evaluate(p.f, zero, M, g);
+      plain.evaluate(p.f, p.df, M, h_forward);
+      plain.evaluate(p.f, -p.df, M, h_backward);
       const Eigen::VectorXd a = M * p.df, b = M * p.ddf + (h_forward + h_backward) / 2 - g,
                             d = (h_forward - h_backward) / 2;
       table.at_node(i, t);
@@ -57,7 +91,7 @@ TEST(PathDynamicsTable, OneVelocityPassGivesThePlainEvaluationsValues) {
           const double x = (*value)[j], y = (*expected)[j];
           if (x == y) continue;
           ++differing;
-          worst = std::max(worst, std::abs(x - y) / std::max(std::abs(y), 1e-300));
+          worst = std::max(worst, std::abs(x - y) / std::max(std::abs(x), std::abs(y)));
         }
       }
     }
