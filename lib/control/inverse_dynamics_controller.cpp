@@ -70,8 +70,8 @@ void InverseDynamicsController::evaluate_position(const Eigen::VectorXd& q) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   // MuJoCo's stages are functions of qpos (and qvel) alone: at the same values, bit for bit, they
-  // are not run again. The path's table asks for M and the bias at three velocities per point
-  // (docs/tss.md#torque-along-the-path); the loop's estimate moves every period and runs them all.
+  // are not run again. The feedback share asks for the bias at many velocities at one q
+  // (docs/tss.md#start-up-cost); the loop's estimate moves every period and runs them all.
   const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(m->nv);
   if (position_valid_ && std::memcmp(d->qpos, q.data(), bytes) == 0) return;
   std::memcpy(d->qpos, q.data(), bytes);

@@ -31,7 +31,7 @@ PathDynamicsTable::PathDynamicsTable(const path::Path& path, DynamicsModel& mode
   spacing_ = path.length() / intervals;
   if (const CoulombFriction* friction = model.joint_friction()) friction_ = *friction;
   const Eigen::Index nodes = intervals + 1;
-  for (Eigen::MatrixXd* m : {&a_, &b_, &d_, &c_}) m->setZero(n, nodes);
+  for (Eigen::MatrixXd* m : {&a_, &b_, &d_, &c_, &df_, &ddf_}) m->setZero(n, nodes);
   path::PathPoint p(n);
   Eigen::MatrixXd M(n, n);
   Eigen::VectorXd g(n), h_forward(n), h_backward(n);
@@ -44,6 +44,8 @@ PathDynamicsTable::PathDynamicsTable(const path::Path& path, DynamicsModel& mode
     b_.col(i) = b_.col(i) + (h_forward + h_backward) / 2 - g;
     d_.col(i) = (h_forward - h_backward) / 2;
     c_.col(i) = g;
+    df_.col(i) = p.df;
+    ddf_.col(i) = p.ddf;
   }
   sa_ = node_slopes(a_, spacing_);
   sb_ = node_slopes(b_, spacing_);

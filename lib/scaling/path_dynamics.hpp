@@ -54,6 +54,10 @@ class PathDynamicsTable {
   void evaluate(double u, PathTorque& out) const;
   // The values at node i exactly (no interpolation).
   void at_node(int i, PathTorque& out) const;
+  // The path's f' and f'' at node i, as tabulated (the speed profile reads them there instead of
+  // evaluating the path again).
+  Eigen::MatrixXd::ConstColXpr path_slope(int i) const { return df_.col(i); }
+  Eigen::MatrixXd::ConstColXpr path_curvature(int i) const { return ddf_.col(i); }
   // The joints' Coulomb friction (DynamicsModel::joint_friction; a function of the joint
   // velocity, not tabulated), or null.
   const CoulombFriction* friction() const { return friction_.torque.size() > 0 ? &friction_ : nullptr; }
@@ -64,6 +68,7 @@ class PathDynamicsTable {
   // dof x (intervals + 1): node values and node slopes of each coefficient.
   Eigen::MatrixXd a_, b_, d_, c_;
   Eigen::MatrixXd sa_, sb_, sd_, sc_;
+  Eigen::MatrixXd df_, ddf_;  // dof x (intervals + 1): f' and f'' at the nodes
 };
 
 }  // namespace tss::scaling

@@ -40,18 +40,19 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
   xbar_.back() = 0;
   infeasible_nodes_ = 0;
   std::vector<JointRow> rows(static_cast<std::size_t>(n));
-  path::PathPoint p(n), between(n);
+  path::PathPoint between(n);
   PathTorque t(n);
   const CoulombFriction* friction_model = table.friction();
 
   for (int i = last - 1; i >= first_node; --i) {
-    path.evaluate(table.node(i), p);
+    const auto df_node = table.path_slope(i);
+    const auto ddf_node = table.path_curvature(i);
     table.at_node(i, t);
     const double ceiling = std::min(options.max_speed, speed_ceiling[static_cast<std::size_t>(i)]);
     double x_top = ceiling * ceiling;
     for (Eigen::Index j = 0; j < n; ++j) {
       JointRow& r = rows[static_cast<std::size_t>(j)];
-      r = {p.df[j], p.ddf[j], 0, 0, t.a[j], t.b[j], t.d[j], t.c[j], 0, 0};
+      r = {df_node[j], ddf_node[j], 0, 0, t.a[j], t.b[j], t.d[j], t.c[j], 0, 0};
       narrow(limits.acceleration_min[j], limits.acceleration_max[j], options.margin, r.acc_lo, r.acc_hi);
       narrow(limits.torque_min[j], limits.torque_max[j], options.margin, r.tau_lo, r.tau_hi);
     }
@@ -60,9 +61,8 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
     // interpolation above its limit there.
     for (int side = -1; side <= 1; ++side) {
       if (side != 0) path.evaluate(std::clamp(table.node(i) + side * h / 2, 0.0, path.length()), between);
-      const path::PathPoint& at = side == 0 ? p : between;
       for (Eigen::Index j = 0; j < n; ++j) {
-        const double df = at.df[j];
+        const double df = side == 0 ? df_node[j] : between.df[j];
         const double v = df > 0 ? limits.velocity_max[j] : limits.velocity_min[j];
         if (df != 0) x_top = std::min(x_top, (v / df) * (v / df));
       }

@@ -35,9 +35,9 @@ class SpeedProfile {
  public:
   SpeedProfile() = default;
 
-  // Computes xbar on the table's nodes first_node .. N for the given limits (the nodes before
-  // keep what an earlier call made: a caller past them does not read them again);
-  // speed_ceiling (one entry per node, [u/s]) caps u' further, e.g. where the jerk or
+  // Computes xbar on the table's nodes first_node .. N (the table made on path) for the given
+  // limits (the nodes before keep what an earlier call made: a caller past them does not read
+  // them again); speed_ceiling (one entry per node, [u/s]) caps u' further, e.g. where the jerk or
   // torque-rate limits leave no room at speed. Allocates (once per call).
   void compute(const path::Path& path, const PathDynamicsTable& table, const JointLimits& limits,
                const std::vector<double>& speed_ceiling, const ProfileOptions& options, int first_node = 0);
