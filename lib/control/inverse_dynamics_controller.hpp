@@ -65,7 +65,7 @@ class InverseDynamicsController {
   const Eigen::VectorXd& torque_max() const { return torque_max_; }
   const Eigen::VectorXd& kp() const { return kp_; }
   const Eigen::VectorXd& kd() const { return kd_; }
-  const mjModel& model() const { return *model_; }
+  const mjModel& model() const { return *model_; }  // with ngeom and nsite 0: M^, h^ do not read them
 
  private:
   // Runs MuJoCo's position and velocity stages needed for M^ and h^ at (q, dq), fills bias_;

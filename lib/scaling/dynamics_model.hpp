@@ -66,8 +66,8 @@ class DynamicsModel {
   virtual const CoulombFriction* joint_friction() const { return coulomb_friction(); }
 
   // M(q) and h at q' = 0, v and -v, what the table along the path needs at each node
-  // (docs/tss.md#torque-along-the-path); the same values as mass_matrix and bias, bit for bit.
-  // By default those four calls; an engine may share their work.
+  // (docs/tss.md#torque-along-the-path): the values mass_matrix and bias give, bit for bit. By
+  // default those four calls; an engine may share their work.
   virtual void mass_and_bias_both_ways(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::MatrixXd& M,
                                        Eigen::VectorXd& h_rest, Eigen::VectorXd& h_forward,
                                        Eigen::VectorXd& h_backward) {

@@ -56,8 +56,8 @@ class PathDynamicsTable {
   void at_node(int i, PathTorque& out) const;
   // The path's f' and f'' at node i, as tabulated (the speed profile reads them there instead of
   // evaluating the path again).
-  Eigen::MatrixXd::ConstColXpr path_slope(int i) const { return df_.col(i); }
-  Eigen::MatrixXd::ConstColXpr path_curvature(int i) const { return ddf_.col(i); }
+  Eigen::MatrixXd::ConstColXpr df_at_node(int i) const { return df_.col(i); }
+  Eigen::MatrixXd::ConstColXpr ddf_at_node(int i) const { return ddf_.col(i); }
   // The joints' Coulomb friction (DynamicsModel::joint_friction; a function of the joint
   // velocity, not tabulated), or null.
   const CoulombFriction* friction() const { return friction_.torque.size() > 0 ? &friction_ : nullptr; }

@@ -45,8 +45,8 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
   const CoulombFriction* friction_model = table.friction();
 
   for (int i = last - 1; i >= first_node; --i) {
-    const auto df_node = table.path_slope(i);
-    const auto ddf_node = table.path_curvature(i);
+    const auto df_node = table.df_at_node(i);
+    const auto ddf_node = table.ddf_at_node(i);
     table.at_node(i, t);
     const double ceiling = std::min(options.max_speed, speed_ceiling[static_cast<std::size_t>(i)]);
     double x_top = ceiling * ceiling;
