@@ -4,7 +4,7 @@
 // the plain evaluation, MuJoCo's position stages, mj_comVel and mj_rne run for M and for h at 0,
 // +f' and -f' each on a copy of the model of its own, at every node of every scaled manipulator
 // scenario of the repository (planar2, PUMA 560, iiwa 7): every entry the same value (a signed
-// zero aside; the largest relative difference is printed).
+// zero aside; the largest relative difference is printed), and the path's f', f'' kept there.
 
 #include <algorithm>
 #include <cmath>
@@ -84,6 +84,9 @@ TEST(PathDynamicsTable, LeanEvaluationGivesThePlainEvaluationsValues) {
       const Eigen::VectorXd a = M * p.df, b = M * p.ddf + (h_forward + h_backward) / 2 - g,
                             d = (h_forward - h_backward) / 2;
       table.at_node(i, t);
+      // The path at the node as the speed profile reads it from the table.
+      differing += (table.df_at_node(i).array() != p.df.array()).count() +
+                   (table.ddf_at_node(i).array() != p.ddf.array()).count();
       using Entry = std::pair<const Eigen::VectorXd*, const Eigen::VectorXd*>;
       for (const auto& [value, expected] : {Entry{&t.a, &a}, Entry{&t.b, &b}, Entry{&t.d, &d}, Entry{&t.c, &g}}) {
         for (Eigen::Index j = 0; j < n; ++j) {
