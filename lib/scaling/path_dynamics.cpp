@@ -31,21 +31,21 @@ PathDynamicsTable::PathDynamicsTable(const path::Path& path, DynamicsModel& mode
   spacing_ = path.length() / intervals;
   if (const CoulombFriction* friction = model.joint_friction()) friction_ = *friction;
   const Eigen::Index nodes = intervals + 1;
-  for (Eigen::MatrixXd* m : {&a_, &b_, &d_, &c_}) m->setZero(n, nodes);
+  for (Eigen::MatrixXd* m : {&a_, &b_, &d_, &c_, &df_, &ddf_}) m->setZero(n, nodes);
   path::PathPoint p(n);
   Eigen::MatrixXd M(n, n);
-  Eigen::VectorXd zero = Eigen::VectorXd::Zero(n), g(n), h_forward(n), h_backward(n), minus_df(n);
+  Eigen::VectorXd g(n), h_forward(n), h_backward(n);
   for (Eigen::Index i = 0; i < nodes; ++i) {
     path.evaluate(spacing_ * static_cast<double>(i), p);
-    model.mass_matrix(p.f, M);
-    model.bias(p.f, zero, g);
-    model.bias(p.f, p.df, h_forward);  // C(f, f') f' + D f' + g
-    minus_df = -p.df;
-    model.bias(p.f, minus_df, h_backward);  // C(f, f') f' - D f' + g
-    a_.col(i) = M * p.df;
-    b_.col(i) = M * p.ddf + (h_forward + h_backward) / 2 - g;
+    // h_forward = C(f, f') f' + D f' + g, h_backward = C(f, f') f' - D f' + g.
+    model.mass_and_bias_both_ways(p.f, p.df, M, g, h_forward, h_backward);
+    a_.col(i).noalias() = M * p.df;
+    b_.col(i).noalias() = M * p.ddf;
+    b_.col(i) = b_.col(i) + (h_forward + h_backward) / 2 - g;
     d_.col(i) = (h_forward - h_backward) / 2;
     c_.col(i) = g;
+    df_.col(i) = p.df;
+    ddf_.col(i) = p.ddf;
   }
   sa_ = node_slopes(a_, spacing_);
   sb_ = node_slopes(b_, spacing_);

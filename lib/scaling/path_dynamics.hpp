@@ -6,9 +6,10 @@
 // (Coriolis quadratic in q', viscous damping D linear), is
 //   tau(u, u', u'') = a(u) u'' + b(u) u'^2 + d(u) u' + c(u),
 //   a = M f',  b = M f'' + C(f, f') f',  d = D f',  c = g(f).
-// These are functions of u alone, so they are evaluated on a uniform grid of u once (one
-// mass_matrix and three bias evaluations per node) and interpolated by cubic Hermite pieces
-// whose node slopes are central differences of the node values. Differentiating in time:
+// These are functions of u alone, so they are evaluated on a uniform grid of u once (M and h at
+// three velocities per node, DynamicsModel::mass_and_bias_both_ways) and interpolated by cubic
+// Hermite pieces whose node slopes are central differences of the node values. Differentiating
+// in time:
 //   tau' = a u''' + (a' + 2 b) u' u'' + b' u'^3 + d' u'^2 + d u'' + c' u'.
 // So torque and torque rate at the commanded (noise-free) state cost a table look-up, and tau'
 // is affine in u''' with coefficient a: exact bounds on u''' without finite differences of
@@ -53,6 +54,10 @@ class PathDynamicsTable {
   void evaluate(double u, PathTorque& out) const;
   // The values at node i exactly (no interpolation).
   void at_node(int i, PathTorque& out) const;
+  // The path's f' and f'' at node i, as tabulated (the speed profile reads them there instead of
+  // evaluating the path again).
+  Eigen::MatrixXd::ConstColXpr df_at_node(int i) const { return df_.col(i); }
+  Eigen::MatrixXd::ConstColXpr ddf_at_node(int i) const { return ddf_.col(i); }
   // The joints' Coulomb friction (DynamicsModel::joint_friction; a function of the joint
   // velocity, not tabulated), or null.
   const CoulombFriction* friction() const { return friction_.torque.size() > 0 ? &friction_ : nullptr; }
@@ -63,6 +68,7 @@ class PathDynamicsTable {
   // dof x (intervals + 1): node values and node slopes of each coefficient.
   Eigen::MatrixXd a_, b_, d_, c_;
   Eigen::MatrixXd sa_, sb_, sd_, sc_;
+  Eigen::MatrixXd df_, ddf_;  // dof x (intervals + 1): f' and f'' at the nodes
 };
 
 }  // namespace tss::scaling
