@@ -102,8 +102,7 @@ std::vector<ManipulatorFile> manipulator_files(const fs::path& dir) {
   return files;
 }
 
-// A ch.2 figure of the runs of files, labelled by whether they scale (and how, for the profile
-// method).
+// A ch.2 figure of the runs of files, labelled by whether they scale and with which method.
 void write_scaling_figure(const std::vector<ManipulatorFile>& files, const fs::path& out) {
   std::vector<ScenarioRun> runs;
   for (const ManipulatorFile& file : files) runs.push_back(run_scenario(*file.loaded));
@@ -111,7 +110,8 @@ void write_scaling_figure(const std::vector<ManipulatorFile>& files, const fs::p
   for (std::size_t i = 0; i < files.size(); ++i) {
     const scenario::ManipulatorScenario& s = files[i].scenario();
     const bool profile = s.scaling_settings.method == scaling::ScalingMethod::profile;
-    columns.push_back({runs[i].trace, s, !s.scaling ? "without scaling" : profile ? "with scaling, profile method" : "with scaling"});
+    columns.push_back({runs[i].trace, s,
+                       !s.scaling ? "without scaling" : profile ? "with scaling, profile method" : "with scaling, reactive method"});
   }
   plots::write_scaling_figure(columns, out);
 }
@@ -160,10 +160,15 @@ std::vector<FigureJob> plan(const fs::path& scenarios_dir) {
       jobs.push_back({name, name + ".png", [unscaled = files[a], scaled = files[b]](const fs::path& out) {
                         write_scaling_figure({unscaled, scaled}, out);
                       }});
-      // The same pair with the other TSS, the profile method, where the scenario does not pick it.
-      if (files[b].scenario().scaling_settings.method != scaling::ScalingMethod::profile) {
-        jobs.push_back({name + "-profile", name + "-profile.png",
-                        [unscaled = files[a], scaled = with_method(files[b], scaling::ScalingMethod::profile)](
+      // The same pair with each TSS method: fig-2-<base>-profile, which an earlier default
+      // (reactive) made the other method's, and fig-2-<base>-reactive where the scenario picks
+      // the profile method.
+      jobs.push_back({name + "-profile", name + "-profile.png",
+                      [unscaled = files[a], scaled = with_method(files[b], scaling::ScalingMethod::profile)](
+                          const fs::path& out) { write_scaling_figure({unscaled, scaled}, out); }});
+      if (files[b].scenario().scaling_settings.method != scaling::ScalingMethod::reactive) {
+        jobs.push_back({name + "-reactive", name + "-reactive.png",
+                        [unscaled = files[a], scaled = with_method(files[b], scaling::ScalingMethod::reactive)](
                             const fs::path& out) { write_scaling_figure({unscaled, scaled}, out); }});
       }
       // The phase plane where the limits stay as they start (the oracle and the profile are

@@ -18,7 +18,7 @@ struct BoundsOptions {
 enum class ScalingMethod { reactive, profile };
 
 struct ScalingSettings {
-  ScalingMethod method = ScalingMethod::reactive;
+  ScalingMethod method = ScalingMethod::profile;
   BoundsOptions bounds;
   int look_ahead_points = 8;      // points checked ahead within the braking distance (path samples for
                                   // the reactive method, pieces of the brake for the profile method)

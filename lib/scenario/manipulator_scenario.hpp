@@ -47,7 +47,7 @@ struct ManipulatorScenario {
   Eigen::VectorXd initial;               // initial joint positions [rad], at rest
   DisturbanceSettings disturbance;  // external torque on the plant; empty: none
   bool scaling = false;                  // true: the TSS scales the time law
-  scaling::ScalingSettings scaling_settings{scaling::ScalingMethod::reactive, {100, 1000, 1e5, 1, 10}, 8};
+  scaling::ScalingSettings scaling_settings{scaling::ScalingMethod::profile, {100, 1000, 1e5, 1, 10}, 8};
 
   Eigen::Index dof() const { return initial.size(); }
 };

@@ -292,9 +292,13 @@ TEST_F(RunFiguresTest, PairsScenariosThatDifferOnlyInScaling) {
   longer.replace(longer.find("duration: 1.0"), 13, "duration: 0.8");
   write("manipulator/longer-scaled.yaml", longer);
   EXPECT_NE(known().find("(known: fig-2-arm-noscale, fig-2-longer-scaled)"), std::string::npos) << known();
-  // Its true partner: one comparison figure replaces the single ones, and one with the profile
-  // method (the scenario's TSS is the default, reactive one).
+  // Its true partner: one comparison figure replaces the single ones, and one with each TSS
+  // method (the scenario's is the default, the profile method).
   write("manipulator/arm-scaled.yaml", manipulator("arm-scaled", "scaling: true\n"));
+  EXPECT_NE(known().find("(known: fig-2-arm, fig-2-arm-profile, fig-2-arm-reactive)"), std::string::npos) << known();
+  // A pair that picks the reactive method gets no second figure of it.
+  write("manipulator/arm-noscale.yaml", manipulator("arm-noscale", "scaling: false\nscaling_options: {method: reactive}\n"));
+  write("manipulator/arm-scaled.yaml", manipulator("arm-scaled", "scaling: true\nscaling_options: {method: reactive}\n"));
   EXPECT_NE(known().find("(known: fig-2-arm, fig-2-arm-profile)"), std::string::npos) << known();
 }
 

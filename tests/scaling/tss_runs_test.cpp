@@ -37,11 +37,16 @@ constexpr double kLeadTolerance = 0.05;
 // filter's invariance holds for constant bounds only; after the end-of-path overshoot above,
 // u' dips below zero (measured: -0.047 u/s on puma560-jerk, 0 elsewhere).
 constexpr double kBackwardSpeedTolerance = 0.05;
-// |u - u_d| for a feasible time law: the look-ahead caps are slightly conservative.
-constexpr double kFeasibleGap = 5e-5;
+// |u - u_d| for a feasible time law: the look-ahead caps are slightly conservative (reactive:
+// measured 1.3e-5 and 1.6e-6); the profile method's speed targets more so, as measured: 0.013 on
+// planar2-line, 0.063 on puma560-spline (docs/tss.md#what-holds-and-what-does-not).
+constexpr double kFeasibleGap[2] = {5e-5, 0.07};
 
-scenario::ManipulatorScenario load(const std::filesystem::path& file) {
-  return scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
+// The scenario with its TSS's method set: the tests name the method whose figures they assert.
+scenario::ManipulatorScenario load(const std::filesystem::path& file, ScalingMethod method) {
+  auto s = scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
+  s.scaling_settings.method = method;
+  return s;
 }
 
 struct Excess {
@@ -88,8 +93,8 @@ class ScalingPair : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ScalingPair, LimitsHoldWithScalingAndNotWithout) {
   const std::filesystem::path dir = TSS_SOURCE_DIR "/scenarios/manipulator";
-  const auto scaled = load(dir / (GetParam() + "-scaled.yaml"));
-  const auto unscaled = load(dir / (GetParam() + "-noscale.yaml"));
+  const auto scaled = load(dir / (GetParam() + "-scaled.yaml"), ScalingMethod::reactive);
+  const auto unscaled = load(dir / (GetParam() + "-noscale.yaml"), ScalingMethod::reactive);
   ASSERT_TRUE(scaled.scaling);
   ASSERT_FALSE(unscaled.scaling);
 
@@ -152,8 +157,7 @@ INSTANTIATE_TEST_SUITE_P(BothArms, ScalingPair,
 // (docs/tss.md#what-holds-and-what-does-not).
 TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
   const std::filesystem::path dir = TSS_SOURCE_DIR "/scenarios/manipulator";
-  auto s = load(dir / (GetParam() + "-scaled.yaml"));
-  s.scaling_settings.method = ScalingMethod::profile;
+  auto s = load(dir / (GetParam() + "-scaled.yaml"), ScalingMethod::profile);
   const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
   const io::Trace& t = run.trace;
   const Excess kinematic = judge(s, t, 2e-6, 1e9, 1e9);
@@ -198,7 +202,8 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
 // The high-speed feasibility problem (thesis §2.4) happens on the PUMA's torque case: at speed
 // the u'' interval stops containing 0, the estimator flags it and hands on a valid interval.
 TEST(Scaling, HighSpeedInfeasibilityShowsAndIsHandled) {
-  const auto s = load(std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / "puma560-torque-scaled.yaml");
+  const auto s = load(std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / "puma560-torque-scaled.yaml",
+                      ScalingMethod::reactive);
   const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
   std::printf("puma560-torque-scaled: samples with the speed cap %ld, u'' interval infeasible %ld, u''' %ld (of %ld)\n",
               run.summary.status_samples[0], run.summary.status_samples[1], run.summary.status_samples[2],
@@ -206,10 +211,12 @@ TEST(Scaling, HighSpeedInfeasibilityShowsAndIsHandled) {
   EXPECT_GT(run.summary.status_samples[1], 0);
 }
 
-// A feasible time law is left untouched: u = u_d at every sample.
+// A feasible time law is left untouched: u = u_d at every sample, by either method.
 TEST(Scaling, FeasibleTimeLawIsNotScaled) {
+  for (const ScalingMethod method : {ScalingMethod::reactive, ScalingMethod::profile})
   for (const char* name : {"planar2-line", "puma560-spline"}) {
-    auto s = load(std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (std::string(name) + ".yaml"));
+    auto s = load(std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (std::string(name) + ".yaml"),
+                  method);
     s.scaling = true;
     const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
     const io::Trace& t = run.trace;
@@ -217,15 +224,19 @@ TEST(Scaling, FeasibleTimeLawIsNotScaled) {
     for (std::size_t k = 0; k < t.row_count(); ++k) {
       gap = std::max(gap, std::abs(t.at(k, t.column_index("u")) - t.at(k, t.column_index("u_d"))));
     }
-    EXPECT_LE(gap, kFeasibleGap) << name;
-    std::printf("%s with scaling: |u - u_d| at most %.3g\n", name, gap);
+    const char* method_name = method == ScalingMethod::profile ? "profile" : "reactive";
+    EXPECT_LE(gap, kFeasibleGap[method == ScalingMethod::profile ? 1 : 0]) << name << ", " << method_name;
+    std::printf("%s with scaling, %s method: |u - u_d| at most %.3g\n", name, method_name, gap);
   }
 }
 
-// Delay recovery: u falls behind while the limits are tight and is back on u_d by the end.
+// Delay recovery: u falls behind while the limits are tight and is back on u_d by the end, by
+// either method.
 TEST(Scaling, DelayIsRecovered) {
+  for (const ScalingMethod method : {ScalingMethod::reactive, ScalingMethod::profile})
   for (const char* name : {"planar2-recovery", "puma560-recovery"}) {
-    const auto s = load(std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (std::string(name) + "-scaled.yaml"));
+    const auto s = load(std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (std::string(name) + "-scaled.yaml"),
+                        method);
     const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
     const io::Trace& t = run.trace;
     double worst_delay = 0;
@@ -234,7 +245,8 @@ TEST(Scaling, DelayIsRecovered) {
     }
     const std::size_t last = t.row_count() - 1;
     EXPECT_GT(worst_delay, 0.05) << name << ": u never fell behind, the case proves nothing";
-    EXPECT_LE(std::abs(t.at(last, t.column_index("u_d")) - t.at(last, t.column_index("u"))), 1e-6) << name;
+    EXPECT_LE(std::abs(t.at(last, t.column_index("u_d")) - t.at(last, t.column_index("u"))), 1e-6)
+        << name << (method == ScalingMethod::profile ? ", profile" : ", reactive");
   }
 }
 
