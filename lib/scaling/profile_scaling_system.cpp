@@ -478,13 +478,16 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     anticipated_high_ = trusted_high_.cwiseMax(next_disturbance_);
     narrow_torque_limits(anticipated_low_, anticipated_high_, anticipated_held_back_, anticipated_);
     // The profile assumed the disturbance of when it was made, for the rest of the path: made
-    // again once it has moved by kReplanShare of a torque limit.
+    // again once it has stayed kReplanShare of a torque limit away from that for kTrustTime
+    // (the intervals at the state follow it meanwhile; re-made on every move, a friction flip's
+    // lag on each joint reversal re-made it 49 times on puma560-cyclic).
     // At most once per kReplanInterval, which bounds its cost on average.
     const JointLimits& in_force = *limits_in_force_;
     for (Eigen::Index i = 0; i < disturbance_.size() && input.t >= last_plan_time_ + kReplanInterval; ++i) {
       // (And by more than the feedback reserve: the low-passed noise alone does not re-make it.)
       const double scale = std::max(std::abs(in_force.torque_min[i]), std::abs(in_force.torque_max[i]));
-      if (std::abs(held_disturbance_[i] - planned_disturbance_[i]) > std::max(kReplanShare * scale, reserve_.torque[i])) {
+      const double moved = std::max(trusted_low_[i] - planned_disturbance_[i], planned_disturbance_[i] - trusted_high_[i]);
+      if (moved > std::max(kReplanShare * scale, reserve_.torque[i])) {
         plan();
         last_plan_time_ = input.t;
         break;

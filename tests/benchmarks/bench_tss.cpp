@@ -37,15 +37,21 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
     tss::path::apply_chain_rule(point, desired[j], motion[j]);
   }
   // The torque of the last period: the controller model's torque of the motion the TSS
-  // commanded then, with the joints' Coulomb friction (fed forward or supplied by the feedback of
-  // an arm that tracks perfectly), computed outside the timing.
+  // commanded then, with the joints' Coulomb friction fed forward, or as the feedback supplies it
+  // (docs/tss.md#friction-through-the-feedback), computed outside the timing.
   tss::simulation::ControllerDynamics model(*s.model, s.controller);
   const tss::scaling::CoulombFriction* friction = model.joint_friction();
-  Eigen::VectorXd torque(s.dof());
+  const tss::scaling::FeedbackGains* gains = model.friction_feedback();
+  const auto no_friction_yet = [&] {
+    return gains != nullptr ? tss::scaling::FrictionFeedback(*gains, T, 0) : tss::scaling::FrictionFeedback();
+  };
+  tss::scaling::FrictionFeedback supplied = no_friction_yet();
+  Eigen::VectorXd torque(s.dof()), held(s.dof());
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(s.dof());
   tss::path::JointReference commanded(s.dof());
   const auto start = [&] {
     model.inverse_dynamics(s.initial, rest, rest, torque);
+    supplied = no_friction_yet();
     return tss::simulation::make_trajectory_scaling(s);
   };
   auto tss = start();
@@ -60,7 +66,11 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
     tss::path::apply_chain_rule(point, out.state, commanded);
     model.inverse_dynamics(commanded.q, commanded.dq, commanded.ddq, torque);
     if (friction != nullptr) {
-      for (Eigen::Index i = 0; i < torque.size(); ++i) torque[i] += friction->at(i, commanded.dq[i]);
+      for (Eigen::Index i = 0; i < torque.size(); ++i) {
+        held[i] = friction->at(i, commanded.dq[i]);
+        torque[i] += supplied.active() ? supplied.now(i, held[i]).torque : held[i];
+      }
+      if (supplied.active()) supplied.step(held);
     }
     if (++k == samples) {
       k = 0;
