@@ -10,6 +10,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
+#include "io/threaded_trace_sink.hpp"
 #include "io/interrupt.hpp"
 #include "io/output_error.hpp"
 #include "io/trace_sink.hpp"
@@ -156,9 +157,13 @@ RunReport run_scenario_file(const std::filesystem::path& file, const RunOptions&
   ScenarioRun run;
   {
     std::optional<io::CsvTraceWriter> csv;
+    std::optional<io::ThreadedTraceSink> writing;  // formats and writes trace.csv beside the loop
     DiscardingSink discard;
-    if (options.trace) csv.emplace(staging / "trace.csv", kTraceDigits);
-    io::TraceSink& rows = csv ? static_cast<io::TraceSink&>(*csv) : discard;
+    if (options.trace) {
+      csv.emplace(staging / "trace.csv", kTraceDigits);
+      writing.emplace(*csv);
+    }
+    io::TraceSink& rows = writing ? static_cast<io::TraceSink&>(*writing) : discard;
     io::EnvelopeTraceSink envelope;  // what the figures are drawn from: bounded whatever the duration
     io::TeeTraceSink both({&rows, &envelope});
     const bool figures = options.plots || options.video;
