@@ -451,9 +451,6 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
       surprise_[i] = std::max(miss, surprise_[i] * surprise_decay_);
       next_disturbance_[i] = 2 * held_disturbance_[i] - held_before;
     }
-    // effective_, anticipated_ and the last period's differ in their torque limits only (plan()
-    // made them equal; the narrowing moves nothing else, and writes them whole): the last
-    // period's torque limits are swapped out, not the whole limits copied.
     disturbance_history_[history_next_] = held_disturbance_;
     history_next_ = (history_next_ + 1) % disturbance_history_.size();
     history_count_ = std::min(history_count_ + 1, disturbance_history_.size());
@@ -461,6 +458,9 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     // kTrustTime: a friction flip that the feedback supplies later than its model says showed as
     // such a disturbance, which vanished while the TSS used it (puma560-torque2x, joint 1).
     trust_disturbance();
+    // effective_, anticipated_ and the last period's differ in their torque limits only (plan()
+    // made them equal; the narrowing moves nothing else, and writes them whole): the last
+    // period's torque limits are swapped out, not the whole limits copied.
     effective_.torque_min.swap(last_effective_.torque_min);
     effective_.torque_max.swap(last_effective_.torque_max);
     narrow_torque_limits(trusted_low_, trusted_high_, reserve_.torque, effective_);
@@ -537,9 +537,9 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // (u_d''' < 0) would put u_d behind the landing. So the reference is the parabola that
   // osculates u_d where the filter's three-sample landing ends, taken back to now: on u_d, the
   // landing is then u_d's own jerk (before, u rode |u_d'''| T^3 ahead of it). While u catches up
-  // from behind, the landing ends when the brake onto u_d does: the parabola osculates u_d there
-  // (before, with u_d's acceleration there only, u passed u_d by |u_d'''| t^3 / 6 of the brake's
-  // time t: 2.8e-4 on puma560-torque).
+  // from behind, the reference also takes the acceleration u_d will have when the catch-up ends
+  // (catch_up_time; osculating u_d there in position and speed as well left u 2.8e-5 past u_d on
+  // puma560-torque: the reference moved ahead every period as the catch-up's end came nearer).
   filter::Reference desired{input.desired.u, input.desired.du, input.desired.ddu};
   if (input.desired.dddu < 0) {
     desired = filter::landing_reference({input.desired.u, input.desired.du, input.desired.ddu}, input.desired.dddu,
