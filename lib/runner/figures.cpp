@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <system_error>
@@ -109,12 +110,34 @@ void write_scaling_figure(const std::vector<ManipulatorFile>& files, const fs::p
   std::vector<plots::ScalingColumn> columns;
   for (std::size_t i = 0; i < files.size(); ++i) {
     const scenario::ManipulatorScenario& s = files[i].scenario();
-    const bool profile = s.scaling_settings.method == scaling::ScalingMethod::profile;
-    columns.push_back({runs[i].trace, s,
-                       !s.scaling ? "without scaling" : profile ? "with scaling, profile method" : "with scaling, reactive method"});
+    const std::string label = !s.scaling ? std::string("without scaling")
+                                         : std::string("with scaling, ") + scaling::method_name(s.scaling_settings.method) + " method";
+    columns.push_back({runs[i].trace, s, label});
   }
   plots::write_scaling_figure(columns, out);
 }
+
+// A figure that more than one job writes: made by the first, whose file the others copy.
+class OnceFigure {
+ public:
+  explicit OnceFigure(std::function<void(const fs::path&)> make) : make_(std::move(make)) {}
+  void write(const fs::path& out) {
+    if (!made_.empty() && made_ != out) {
+      std::ifstream in(made_, std::ios::binary);
+      const std::string bytes(std::istreambuf_iterator<char>(in), {});
+      if (in && !bytes.empty()) {
+        io::write_file_atomically(out, bytes);
+        return;
+      }
+    }
+    make_(out);  // the first, or the file made before is gone
+    made_ = out;
+  }
+
+ private:
+  std::function<void(const fs::path&)> make_;
+  fs::path made_;
+};
 
 // The same file with its TSS's method set.
 ManipulatorFile with_method(const ManipulatorFile& file, scaling::ScalingMethod method) {
@@ -157,15 +180,22 @@ std::vector<FigureJob> plan(const fs::path& scenarios_dir) {
       }
       paired[a] = paired[b] = true;
       const std::string name = "fig-2-" + without_suffix(files[a].scenario().header.name, "-noscale");
-      jobs.push_back({name, name + ".png", [unscaled = files[a], scaled = files[b]](const fs::path& out) {
-                        write_scaling_figure({unscaled, scaled}, out);
-                      }});
       // The same pair with each TSS method: fig-2-<base>-profile, which an earlier default
       // (reactive) made the other method's, and fig-2-<base>-reactive where the scenario picks
-      // the profile method.
+      // the profile method. Where the scenario picks the profile method, fig-2-<base> and
+      // fig-2-<base>-profile are one figure: made once, copied for the other.
+      const auto main_figure = std::make_shared<OnceFigure>([unscaled = files[a], scaled = files[b]](const fs::path& out) {
+        write_scaling_figure({unscaled, scaled}, out);
+      });
+      const bool picks_profile = files[b].scenario().scaling_settings.method == scaling::ScalingMethod::profile;
+      const auto profile_figure =
+          picks_profile ? main_figure
+                        : std::make_shared<OnceFigure>([unscaled = files[a],
+                                                        scaled = with_method(files[b], scaling::ScalingMethod::profile)](
+                                                           const fs::path& out) { write_scaling_figure({unscaled, scaled}, out); });
+      jobs.push_back({name, name + ".png", [main_figure](const fs::path& out) { main_figure->write(out); }});
       jobs.push_back({name + "-profile", name + "-profile.png",
-                      [unscaled = files[a], scaled = with_method(files[b], scaling::ScalingMethod::profile)](
-                          const fs::path& out) { write_scaling_figure({unscaled, scaled}, out); }});
+                      [profile_figure](const fs::path& out) { profile_figure->write(out); }});
       if (files[b].scenario().scaling_settings.method != scaling::ScalingMethod::reactive) {
         jobs.push_back({name + "-reactive", name + "-reactive.png",
                         [unscaled = files[a], scaled = with_method(files[b], scaling::ScalingMethod::reactive)](

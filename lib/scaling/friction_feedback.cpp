@@ -62,13 +62,12 @@ FrictionFeedback::FrictionFeedback(const FeedbackGains& gains, double sample_tim
 
 FrictionFeedback::Share FrictionFeedback::output(const Joint& j, double p, double dp, double friction, int periods) {
   // y = K_P p + K_D p', y' = K_P p' + K_D p'' with p'' = F - K_D p' - K_P p.
-  const double F = friction;
-  Share share{j.kp * p + j.kd * dp, j.kp * dp + j.kd * (F - j.kd * dp - j.kp * p), 0, 0};
+  Share share{j.kp * p + j.kd * dp, j.kp * dp + j.kd * (friction - j.kd * dp - j.kp * p), 0, 0};
   share.low = share.high = share.torque;
   const std::size_t ahead = std::min(static_cast<std::size_t>(std::max(periods, 0)), j.ahead.size());
   for (std::size_t k = 0; k < ahead; ++k) {
     const std::array<double, 3>& c = j.ahead[k];
-    const double y = c[0] * p + c[1] * dp + c[2] * F;
+    const double y = c[0] * p + c[1] * dp + c[2] * friction;
     share.low = std::min(share.low, y);
     share.high = std::max(share.high, y);
   }

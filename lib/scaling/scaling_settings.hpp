@@ -17,6 +17,11 @@ struct BoundsOptions {
 // (a backward reachability profile) through a speed reference (profile_scaling_system.hpp).
 enum class ScalingMethod { reactive, profile };
 
+// The method's name, as scaling_options.method spells it.
+constexpr const char* method_name(ScalingMethod method) {
+  return method == ScalingMethod::profile ? "profile" : "reactive";
+}
+
 struct ScalingSettings {
   ScalingMethod method = ScalingMethod::profile;
   BoundsOptions bounds;

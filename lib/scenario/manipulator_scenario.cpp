@@ -431,10 +431,10 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
     const long points = options.integer_or("look_ahead_points", s.scaling_settings.look_ahead_points);
     if (points < 1 || points > 1000) options.fail("look_ahead_points", "expected a whole number in [1, 1000]");
     s.scaling_settings.look_ahead_points = static_cast<int>(points);
-    const std::string method = options.text_or("method", "profile");
-    if (method == "reactive") {
+    const std::string method = options.text_or("method", scaling::method_name(s.scaling_settings.method));
+    if (method == scaling::method_name(scaling::ScalingMethod::reactive)) {
       s.scaling_settings.method = scaling::ScalingMethod::reactive;
-    } else if (method != "profile") {
+    } else if (method != scaling::method_name(scaling::ScalingMethod::profile)) {
       options.fail("method", "unknown scaling method '" + method + "' (known: reactive, profile)");
     }
     options.finish();

@@ -9,8 +9,7 @@ ControllerDynamics::ControllerDynamics(const mjModel& plant_model, const control
       zero_(Eigen::VectorXd::Zero(controller_.dof())),
       friction_{controller_.friction_torque(), controller_.friction_velocity()},
       joint_friction_{controller_.joint_friction(), controller_.friction_velocity()},
-      gains_{Eigen::Map<const Eigen::VectorXd>(settings.kp.data(), static_cast<Eigen::Index>(settings.kp.size())),
-             Eigen::Map<const Eigen::VectorXd>(settings.kd.data(), static_cast<Eigen::Index>(settings.kd.size()))} {}
+      gains_{controller_.kp(), controller_.kd()} {}
 
 void ControllerDynamics::mass_matrix(const Eigen::VectorXd& q, Eigen::MatrixXd& M) {
   controller_.dynamics(q, zero_, M, h_);

@@ -42,16 +42,16 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
   tss::simulation::ControllerDynamics model(*s.model, s.controller);
   const tss::scaling::CoulombFriction* friction = model.joint_friction();
   const tss::scaling::FeedbackGains* gains = model.friction_feedback();
-  const auto no_friction_yet = [&] {
+  const auto supplied_from_rest = [&] {
     return gains != nullptr ? tss::scaling::FrictionFeedback(*gains, T, 0) : tss::scaling::FrictionFeedback();
   };
-  tss::scaling::FrictionFeedback supplied = no_friction_yet();
+  tss::scaling::FrictionFeedback supplied = supplied_from_rest();
   Eigen::VectorXd torque(s.dof()), held(s.dof());
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(s.dof());
   tss::path::JointReference commanded(s.dof());
   const auto start = [&] {
     model.inverse_dynamics(s.initial, rest, rest, torque);
-    supplied = no_friction_yet();
+    supplied = supplied_from_rest();
     return tss::simulation::make_trajectory_scaling(s);
   };
   auto tss = start();

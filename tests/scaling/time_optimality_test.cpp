@@ -168,7 +168,6 @@ TEST(TimeOptimality, BothMethodsAgainstTheOracleAndTheUniformSlowdown) {
   std::sort(cases.begin(), cases.end());
   ASSERT_FALSE(cases.empty());
 
-  const char* const kMethodNames[2] = {"reactive", "profile"};
   const scaling::ScalingMethod kMethods[2] = {scaling::ScalingMethod::reactive, scaling::ScalingMethod::profile};
   double log_sum[2] = {0, 0};
   int finished[2] = {0, 0}, not_slower[2] = {0, 0}, compared = 0;
@@ -234,22 +233,22 @@ TEST(TimeOptimality, BothMethodsAgainstTheOracleAndTheUniformSlowdown) {
         s.header.duration = 3 * *t_u + 1;
         r = measure(s, simulation::run_manipulator(s, simulation::make_trajectory_scaling(s)).trace);
         was_extended = true;
-        std::snprintf(buffer, sizeof buffer, "%s, %s (%.1f s to %.2f s)", name.c_str(), kMethodNames[m],
+        std::snprintf(buffer, sizeof buffer, "%s, %s (%.1f s to %.2f s)", name.c_str(), scaling::method_name(kMethods[m]),
                       scaled.header.duration, s.header.duration);
         extended.push_back(buffer);
       }
       if (r.motion_time) {
-        std::snprintf(buffer, sizeof buffer, " | %s%s %s", kMethodNames[m], was_extended ? "+" : "",
+        std::snprintf(buffer, sizeof buffer, " | %s%s %s", scaling::method_name(kMethods[m]), was_extended ? "+" : "",
                       format_time(r.motion_time).c_str());
       } else {
-        std::snprintf(buffer, sizeof buffer, " | %s%s did not finish (u_f - u %.2g at the end)", kMethodNames[m],
+        std::snprintf(buffer, sizeof buffer, " | %s%s did not finish (u_f - u %.2g at the end)", scaling::method_name(kMethods[m]),
                       was_extended ? "+" : "", r.end_gap);
       }
       line += buffer;
       if (r.motion_time) {
         const double tm = *r.motion_time;
         if (bound_holds) {
-          EXPECT_GE(tm, t_star * (1 - kLowerBoundSlack)) << name << " " << kMethodNames[m];
+          EXPECT_GE(tm, t_star * (1 - kLowerBoundSlack)) << name << " " << scaling::method_name(kMethods[m]);
         }
         std::snprintf(buffer, sizeof buffer, " /T* %.3f", tm / t_star);
         line += buffer;
@@ -276,7 +275,7 @@ TEST(TimeOptimality, BothMethodsAgainstTheOracleAndTheUniformSlowdown) {
   for (int m = 0; m < 2; ++m) {
     std::printf("%s: geometric mean of T_m / T_u over the %d cases that finished %.3f; never slower than the uniform "
                 "slow-down in %d of %d cases\n",
-                kMethodNames[m], finished[m], finished[m] > 0 ? std::exp(log_sum[m] / finished[m]) : 0.0,
+                scaling::method_name(kMethods[m]), finished[m], finished[m] > 0 ? std::exp(log_sum[m] / finished[m]) : 0.0,
                 not_slower[m], compared);
   }
   for (const auto& e : extended) std::printf("extended: %s\n", e.c_str());

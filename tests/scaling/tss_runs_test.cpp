@@ -211,9 +211,10 @@ TEST(Scaling, HighSpeedInfeasibilityShowsAndIsHandled) {
   EXPECT_GT(run.summary.status_samples[1], 0);
 }
 
-// A feasible time law is left untouched: u = u_d at every sample, by either method.
+// A feasible time law is left untouched: u = u_d at every sample (the reactive method to within
+// its look-ahead's caution; the profile method's lag asserted as measured, kFeasibleGap).
 TEST(Scaling, FeasibleTimeLawIsNotScaled) {
-  for (const ScalingMethod method : {ScalingMethod::reactive, ScalingMethod::profile})
+  for (const ScalingMethod method : {ScalingMethod::reactive, ScalingMethod::profile}) {
   for (const char* name : {"planar2-line", "puma560-spline"}) {
     auto s = load(std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (std::string(name) + ".yaml"),
                   method);
@@ -224,16 +225,16 @@ TEST(Scaling, FeasibleTimeLawIsNotScaled) {
     for (std::size_t k = 0; k < t.row_count(); ++k) {
       gap = std::max(gap, std::abs(t.at(k, t.column_index("u")) - t.at(k, t.column_index("u_d"))));
     }
-    const char* method_name = method == ScalingMethod::profile ? "profile" : "reactive";
-    EXPECT_LE(gap, kFeasibleGap[method == ScalingMethod::profile ? 1 : 0]) << name << ", " << method_name;
-    std::printf("%s with scaling, %s method: |u - u_d| at most %.3g\n", name, method_name, gap);
+    EXPECT_LE(gap, kFeasibleGap[method == ScalingMethod::profile ? 1 : 0]) << name << ", " << method_name(method);
+    std::printf("%s with scaling, %s method: |u - u_d| at most %.3g\n", name, method_name(method), gap);
+  }
   }
 }
 
 // Delay recovery: u falls behind while the limits are tight and is back on u_d by the end, by
 // either method.
 TEST(Scaling, DelayIsRecovered) {
-  for (const ScalingMethod method : {ScalingMethod::reactive, ScalingMethod::profile})
+  for (const ScalingMethod method : {ScalingMethod::reactive, ScalingMethod::profile}) {
   for (const char* name : {"planar2-recovery", "puma560-recovery"}) {
     const auto s = load(std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (std::string(name) + "-scaled.yaml"),
                         method);
@@ -246,7 +247,8 @@ TEST(Scaling, DelayIsRecovered) {
     const std::size_t last = t.row_count() - 1;
     EXPECT_GT(worst_delay, 0.05) << name << ": u never fell behind, the case proves nothing";
     EXPECT_LE(std::abs(t.at(last, t.column_index("u_d")) - t.at(last, t.column_index("u"))), 1e-6)
-        << name << (method == ScalingMethod::profile ? ", profile" : ", reactive");
+        << name << ", " << method_name(method);
+  }
   }
 }
 
