@@ -179,8 +179,9 @@ void ProfileScalingSystem::plan() {
   // The estimator's high-speed cap (bounds_estimator.hpp (a)) at rest on every node: where the
   // jerk and torque-rate limits leave no room at speed, the profile stays below it.
   ceiling_.resize(static_cast<std::size_t>(table_.intervals()) + 1);
+  double guess = 0;
   for (int i = first; i <= table_.intervals(); ++i) {
-    ceiling_[static_cast<std::size_t>(i)] = speed_cap_at(table_.node(i), 0.0, planned_);
+    guess = ceiling_[static_cast<std::size_t>(i)] = ceiling_at(table_.node(i), guess);
   }
   const BoundsOptions& b = settings_.bounds;
   profile_.compute(*path_, table_, planned_, ceiling_, {settings_.profile_margin, b.max_speed, b.max_acceleration},
@@ -295,6 +296,32 @@ double ProfileScalingSystem::speed_cap_at(double u, double du, const JointLimits
   return estimator_.speed_cap_at(elsewhere_sample_.point, torque_, limits);
 }
 
+double ProfileScalingSystem::ceiling_at(double u, double guess) {
+  // g(v) = cap(v) - v, the cap anchored at v; g(0) >= 0 brackets from below.
+  double lo = 0, g_lo = speed_cap_at(u, 0.0, planned_);
+  double hi = std::numeric_limits<double>::infinity(), g_hi = 0;
+  double v = guess > 0 && guess < g_lo ? guess : g_lo;
+  int side = 0;  // the end moved last: +1 lo, -1 hi
+  for (int k = 0; k < kCeilingSteps && v > lo && v < hi; ++k) {
+    const double g = speed_cap_at(u, v, planned_) - v;
+    if (g >= 0) {
+      lo = v;
+      g_lo = g;
+      if (side == 1) g_hi /= 2;  // Illinois: the end kept twice counts half
+      side = 1;
+    } else {
+      hi = v;
+      g_hi = g;
+      if (side == -1) g_lo /= 2;
+      side = -1;
+    }
+    if (!std::isinf(hi) && hi - lo <= kCeilingPrecision * hi) break;
+    // A secant through the bracket; until there is one, a step to the cap anchored at lo.
+    v = std::isinf(hi) ? lo + g_lo : lo + g_lo * (hi - lo) / (g_lo - g_hi);
+  }
+  return lo;
+}
+
 double ProfileScalingSystem::profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds,
                                                 double share) const {
   // The largest speed now from which a jerk-limited brake stays under the profile: u'' swings
@@ -339,6 +366,7 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   const double T = filter_.sample_time();
   const double near = std::clamp(1 - std::abs(now.dx - target_speed_) / (0.1 * target_speed_ + 1e-9), 0.0, 1.0);
   const double ddr = near * std::clamp(target_ddu_now_, 0.5 * bounds.ddx_min, 0.5 * bounds.ddx_max);
+  const double dddr = ddr == near * target_ddu_now_ ? near * target_dddu_now_ : 0.0;
   const filter::StopLimits limits{bounds.dddx_max, -bounds.dddx_min, bounds.ddx_max - ddr, ddr - bounds.ddx_min};
   // Within a band about the target the reference commands a jerk (filter::landing_reference)
   // that steers u' to the middle of the band and u'' to the ramp's, with time constant
@@ -349,16 +377,39 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   const double speed_band = kBand * std::max(target_speed_, 0.1);
   const double acceleration_band = kBand * 10 * (bounds.ddx_max - bounds.ddx_min) / 2;
   // (Below the target only: the target is the most the path allows.)
-  if (now.dx <= target_speed_ && now.dx >= target_speed_ - speed_band && std::abs(now.ddx - ddr) <= acceleration_band) {
+  // (Only where the band lies above rest: below, its middle is a speed that R- = 0 forbids.) The
+  // steering carries the target's own jerk: without it, it lagged the target's curving by
+  // 2 tau u''' and left the band every few samples (iiwa7-torque4x 87.8 sign changes per second,
+  // 53.4 with it).
+  if (now.dx <= target_speed_ && now.dx >= target_speed_ - speed_band && std::abs(now.ddx - ddr) <= acceleration_band &&
+      target_speed_ > speed_band) {
     constexpr double tau = kBandSteerTime;
     const double speed_error = now.dx - (target_speed_ - speed_band / 2);
-    double jerk = std::clamp(-2 / tau * (now.ddx - ddr) - speed_error / (tau * tau), 0.5 * bounds.dddx_min,
+    double jerk = std::clamp(dddr - 2 / tau * (now.ddx - ddr) - speed_error / (tau * tau), 0.5 * bounds.dddx_min,
                              0.5 * bounds.dddx_max);
     if (std::abs(jerk) < kBandDeadJerk * bounds.dddx_max) jerk = 0;
     return filter::landing_reference(now, jerk, T);
   }
   const filter::Stop stop = filter::fastest_stop(now.dx - target_speed_, now.ddx - ddr, limits, T);
   return {now.x + stop.offset, target_speed_, ddr};
+}
+
+double ProfileScalingSystem::pass_of_reference(const filter::JerkFilter& stepped, const filter::Reference& reference,
+                                               const filter::Bounds& bounds) const {
+  // The filter lands on the reference within a few periods: stepped on a copy for kAimHorizon
+  // periods, the reference moving as the parabola it is.
+  const double T = filter_.sample_time();
+  const auto at = [&](double t) {
+    return filter::Reference{reference.r + t * (reference.dr + t * reference.ddr / 2), reference.dr + t * reference.ddr,
+                             reference.ddr};
+  };
+  filter::JerkFilter ahead = stepped;
+  double passed = ahead.state().x - at(T).r;
+  for (int k = 2; k <= kAimHorizon; ++k) {
+    ahead.step(at((k - 1) * T), bounds);
+    passed = std::max(passed, ahead.state().x - at(k * T).r);
+  }
+  return passed;
 }
 
 BoundsEstimate ProfileScalingSystem::bounds_at(const filter::State& state, const JointLimits& limits,
@@ -404,6 +455,9 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   const double after_release = target_at(std::min(path_->length(), u + release_distance)).first - rise;
   target_speed_ = std::min({estimate.velocity_bound, estimate.speed_cap, speed, std::max(0.0, after_release)});
   target_ddu_now_ = acceleration;
+  // (Its jerk: the change of that acceleration over the distance a period covers.)
+  const double T = filter_.sample_time();
+  target_dddu_now_ = (target_at(std::min(path_->length(), u + du * T)).second - acceleration) / T;
   // The profile was made for the limits less the reserve; the measured disturbance has moved the
   // torque limits since. The estimator's high-speed cap at points ahead, within the distance a
   // jerk-limited brake at half the current S-, U- needs, caps the target through that brake.
@@ -540,11 +594,12 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // from behind, the reference also takes the acceleration u_d will have when the catch-up ends
   // (catch_up_time; osculating u_d there in position and speed as well left u 2.8e-5 past u_d on
   // puma560-torque: the reference moved ahead every period as the catch-up's end came nearer).
+  const bool catching_up = now.x < input.desired.u && du > input.desired.du;
   filter::Reference desired{input.desired.u, input.desired.du, input.desired.ddu};
   if (input.desired.dddu < 0) {
     desired = filter::landing_reference({input.desired.u, input.desired.du, input.desired.ddu}, input.desired.dddu,
                                         3 * filter_.sample_time());
-    if (now.x < input.desired.u && du > input.desired.du) desired.ddr += input.desired.dddu * brake_end_time;
+    if (catching_up) desired.ddr += input.desired.dddu * brake_end_time;
   }
   if (rest_version_ != effective_version_) {
     rest_ddu_min_ = intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly, elsewhere_sample_).bounds.ddx_min;
@@ -552,7 +607,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   }
   const double rest_ddu_min = std::min(now.ddx, kBrakeEndShare * rest_ddu_min_);
   // Step 2: the filter follows whichever of u_d, the speed reference and rest at u_f asks for the
-  // smallest jerk (the last keeps it from running past the end of the path), tried on copies.
+  // smallest jerk (the last keeps it from running past the end of the path), tried on copies;
+  // a step on u_d that would pass u_d a period on aims that much behind it and is made again.
   // Step 3: anticipation. If the state that step leads to lies outside the intervals of that
   // state (bounds_at, with the disturbance as it will be then), R+ and S are narrowed to them and
   // step 2 is made again, at most kAnticipationSteps times. The filter keeps its bounds at the
@@ -562,18 +618,20 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   filter::Bounds chosen_bounds = bounds;
   filter::Sample sample;
   Landing speed_landing, upper_landing, lower_landing;
-  for (int attempt = 0;; ++attempt) {
+  for (int attempt = 0, aimed = 0;;) {
     filter::Bounds toward_desired = bounds, toward_rest = bounds;
     toward_desired.ddx_min = std::max(bounds.ddx_min, desired_ddu_min);
     toward_rest.ddx_min = std::max(bounds.ddx_min, rest_ddu_min);
     const filter::Reference candidates[] = {desired, speed_reference(now, bounds), {path_->length(), 0.0, 0.0}};
     const filter::Bounds* candidate_bounds[] = {&toward_desired, &bounds, &toward_rest};
     double smallest = std::numeric_limits<double>::infinity();
+    std::size_t chosen = 0;
     for (std::size_t c = 0; c < 3; ++c) {
       filter::JerkFilter trial = filter_;
       const filter::Sample s = trial.step(candidates[c], *candidate_bounds[c]);
       if (s.jerk < smallest) {
         smallest = s.jerk;
+        chosen = c;
         sample = s;
         chosen_filter = trial;
         chosen_bounds = *candidate_bounds[c];
@@ -581,6 +639,17 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     }
     if (recovering_ || attempt == kAnticipationSteps) break;
     const filter::State& then = chosen_filter.state();
+    // (The discrete landing on u_d can pass it by a small share of U+ T^3: puma560-torque 1.2e-7
+    // after a catch-up. Not at rest on u_f, where rest and u_d are one.)
+    if (aimed < kAimSteps && chosen == 0 && catching_up && input.desired.u - now.x > kAimGap * path_->length() &&
+        input.desired.u < path_->length()) {
+      const double passed = pass_of_reference(chosen_filter, desired, *candidate_bounds[0]);
+      if (passed > kAimTolerance * path_->length()) {
+        desired.r -= passed;
+        ++aimed;
+        continue;
+      }
+    }
     const filter::Bounds there = bounds_at(then, anticipated_, kBoundsOnly, next_state_sample_, FrictionAt::next).bounds;
     if (inside(then, there)) break;
     // Each narrowing aims at the landing whose own intervals hold it (a fixed point: the bound
@@ -595,6 +664,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     if (then.ddx < there.ddx_min) {
       bounds.ddx_min = std::max(bounds.ddx_min, lower_landing.aim(then.ddx, there.ddx_min) + margin(there.ddx_min));
     }
+    ++attempt;
   }
   filter_ = chosen_filter;
   bounds = chosen_bounds;

@@ -115,6 +115,14 @@ class ProfileScalingSystem final : public path::ParameterSource {
                               BoundsEstimator::SpeedCap cap, PathSample& into,
                               FrictionAt friction = FrictionAt::steady);
   static constexpr BoundsEstimator::SpeedCap kBoundsOnly = BoundsEstimator::SpeedCap::skip;
+  // The profile's ceiling at u [u/s]: the speed that the estimator's high-speed cap anchored at
+  // that speed admits. The cap models the damping and the joint friction as they are at the speed
+  // it is anchored at; anchored at rest, it left them out (iiwa7-torque4x: 5.64 u/s where the cap
+  // at the speed reached is 4.64). The largest v with cap(v) >= v, within kCeilingPrecision, by
+  // secants from `guess` (the neighbouring node's).
+  double ceiling_at(double u, double guess);
+  static constexpr int kCeilingSteps = 12;
+  static constexpr double kCeilingPrecision = 1e-4;
   // The estimator's high-speed cap alone at (u, u') [u/s].
   double speed_cap_at(double u, double du, const JointLimits& limits);
   // The intervals of u', u'', u''' at a state, which (2.11) asks it to lie in: intervals_at with
@@ -179,6 +187,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   std::size_t trust_periods_ = 1;
   double target_speed_ = 0;    // of the speed reference [u/s]
   double target_ddu_now_ = 0;  // its acceleration along the path at the current u [u/s^2]
+  double target_dddu_now_ = 0;  // and its jerk there [u/s^3]
   // The u'' whose rise the target allows for: an envelope of the state's [u/s^2].
   double rise_acceleration_ = 0;
   static constexpr double kRiseFall = 0.5;
@@ -198,6 +207,15 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr int kBrakeEndPasses = 3;
   // Times step 2 is made again with narrowed bounds (step 3).
   static constexpr int kAnticipationSteps = 4;
+  // Times a step on u_d that would pass it is aimed behind and made again (step 2).
+  static constexpr int kAimSteps = 4;
+  // How far the filter `stepped` (one period on, following `reference` within `bounds`) runs
+  // past that reference (> 0) within kAimHorizon periods, at most.
+  double pass_of_reference(const filter::JerkFilter& stepped, const filter::Reference& reference,
+                           const filter::Bounds& bounds) const;
+  static constexpr int kAimHorizon = 8;
+  static constexpr double kAimTolerance = 1e-11;  // of u_f: a pass below it is rounding
+  static constexpr double kAimGap = 1e-9;  // of u_f: u behind u_d by more is catching up
   // Narrowed this share of a bound (at least 1) inside it, for what the anticipation does not
   // predict exactly: the next state's own move with the narrowed jerk, the disturbance's curvature.
   static constexpr double kAnticipationMargin = 1e-9;
