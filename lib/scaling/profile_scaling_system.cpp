@@ -179,9 +179,12 @@ void ProfileScalingSystem::plan() {
   // The estimator's high-speed cap (bounds_estimator.hpp (a)) at rest on every node: where the
   // jerk and torque-rate limits leave no room at speed, the profile stays below it.
   ceiling_.resize(static_cast<std::size_t>(table_.intervals()) + 1);
-  double guess = 0;
+  // Each node's ceiling starts from the one made there before (a re-made profile: the disturbance
+  // moved a little), else from the neighbour's.
+  double neighbour = 0;
   for (int i = first; i <= table_.intervals(); ++i) {
-    guess = ceiling_[static_cast<std::size_t>(i)] = ceiling_at(table_.node(i), guess);
+    double& ceiling = ceiling_[static_cast<std::size_t>(i)];
+    neighbour = ceiling = ceiling_at(table_.node(i), ceiling > 0 ? ceiling : neighbour);
   }
   const BoundsOptions& b = settings_.bounds;
   profile_.compute(*path_, table_, planned_, ceiling_, {settings_.profile_margin, b.max_speed, b.max_acceleration},
@@ -297,13 +300,28 @@ double ProfileScalingSystem::speed_cap_at(double u, double du, const JointLimits
 }
 
 double ProfileScalingSystem::ceiling_at(double u, double guess) {
-  // g(v) = cap(v) - v, the cap anchored at v; g(0) >= 0 brackets from below.
-  double lo = 0, g_lo = speed_cap_at(u, 0.0, planned_);
+  // g(v) = cap(v) - v, the cap anchored at v. Within kCeilingPrecision of 0 at v, the ceiling is
+  // v, or cap(v) where that is below it.
+  const auto settled = [](double v, double g) { return std::abs(g) <= kCeilingPrecision * v; };
+  double lo = 0, g_lo = std::numeric_limits<double>::quiet_NaN();  // g(0) >= 0: not yet made
   double hi = std::numeric_limits<double>::infinity(), g_hi = 0;
-  double v = guess > 0 && guess < g_lo ? guess : g_lo;
+  double v = guess;
+  if (guess > 0) {
+    const double g = speed_cap_at(u, guess, planned_) - guess;
+    if (settled(guess, g)) return guess + std::min(0.0, g);
+    (g >= 0 ? lo : hi) = guess;
+    (g >= 0 ? g_lo : g_hi) = g;
+  }
+  if (std::isnan(g_lo)) {
+    g_lo = speed_cap_at(u, 0.0, planned_);
+    v = std::isinf(hi) ? g_lo : lo + g_lo * (hi - lo) / (g_lo - g_hi);
+  } else {
+    v = lo + g_lo;  // the cap anchored at lo
+  }
   int side = 0;  // the end moved last: +1 lo, -1 hi
   for (int k = 0; k < kCeilingSteps && v > lo && v < hi; ++k) {
     const double g = speed_cap_at(u, v, planned_) - v;
+    if (settled(v, g)) return v + std::min(0.0, g);
     if (g >= 0) {
       lo = v;
       g_lo = g;
