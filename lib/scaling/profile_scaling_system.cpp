@@ -176,8 +176,9 @@ void ProfileScalingSystem::plan() {
   // u never goes back, so the nodes behind the current one are not read again: the pass stops
   // there (a re-made profile costs the rest of the path, not all of it).
   const int first = std::max(0, static_cast<int>(std::floor(filter_.state().x / table_.spacing())) - 1);
-  // The estimator's high-speed cap (bounds_estimator.hpp (a)) at rest on every node: where the
-  // jerk and torque-rate limits leave no room at speed, the profile stays below it.
+  // The estimator's high-speed cap (bounds_estimator.hpp (a)) on every node, at the speed it
+  // admits (ceiling_at): where the jerk and torque-rate limits leave no room at speed, the profile
+  // stays below it.
   ceiling_.resize(static_cast<std::size_t>(table_.intervals()) + 1);
   // Each node's ceiling starts from the one made there before (a re-made profile: the disturbance
   // moved a little), else from the neighbour's.
@@ -398,7 +399,7 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   // (Only where the band lies above rest: below, its middle is a speed that R- = 0 forbids.) The
   // steering carries the target's own jerk: without it, it lagged the target's curving by
   // 2 tau u''' and left the band every few samples (iiwa7-torque4x 87.8 sign changes per second,
-  // 53.4 with it).
+  // 56.6 with it).
   if (now.dx <= target_speed_ && now.dx >= target_speed_ - speed_band && std::abs(now.ddx - ddr) <= acceleration_band &&
       target_speed_ > speed_band) {
     constexpr double tau = kBandSteerTime;
@@ -626,7 +627,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   const double rest_ddu_min = std::min(now.ddx, kBrakeEndShare * rest_ddu_min_);
   // Step 2: the filter follows whichever of u_d, the speed reference and rest at u_f asks for the
   // smallest jerk (the last keeps it from running past the end of the path), tried on copies;
-  // a step on u_d that would pass u_d a period on aims that much behind it and is made again.
+  // during a catch-up, a step on u_d whose landing would pass it within kAimHorizon periods aims
+  // that much behind it and is made again.
   // Step 3: anticipation. If the state that step leads to lies outside the intervals of that
   // state (bounds_at, with the disturbance as it will be then), R+ and S are narrowed to them and
   // step 2 is made again, at most kAnticipationSteps times. The filter keeps its bounds at the
@@ -657,8 +659,9 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     }
     if (recovering_ || attempt == kAnticipationSteps) break;
     const filter::State& then = chosen_filter.state();
-    // (The discrete landing on u_d can pass it by a small share of U+ T^3: puma560-torque 1.2e-7
-    // after a catch-up. Not at rest on u_f, where rest and u_d are one.)
+    // (The filter's minimum-time landing can pass its reference by a share of U+ T^3:
+    // puma560-torque 4e-6 after a catch-up. Not on u_d itself, where rounding and the osculating
+    // reference re-aimed it every period, nor at rest on u_f, where rest and u_d are one.)
     if (aimed < kAimSteps && chosen == 0 && catching_up && input.desired.u - now.x > kAimGap * path_->length() &&
         input.desired.u < path_->length()) {
       const double passed = pass_of_reference(chosen_filter, desired, *candidate_bounds[0]);

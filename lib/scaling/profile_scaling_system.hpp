@@ -119,7 +119,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // that speed admits. The cap models the damping and the joint friction as they are at the speed
   // it is anchored at; anchored at rest, it left them out (iiwa7-torque4x: 5.64 u/s where the cap
   // at the speed reached is 4.64). The largest v with cap(v) >= v, within kCeilingPrecision, by
-  // secants from `guess` (the neighbouring node's).
+  // secants from `guess` (the ceiling made there before, or the neighbouring node's).
   double ceiling_at(double u, double guess);
   static constexpr int kCeilingSteps = 12;
   static constexpr double kCeilingPrecision = 1e-4;
