@@ -222,6 +222,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   filter::Bounds at_state_;  // bounds_at the current state, reported with the sample
   // The speed reference's band: this share of the target speed, ten times it of S's half-width.
   static constexpr double kBand = 0.002;
+  static constexpr double kBandFloorSpeed = 1.0;  // [u/s]: below it, the band is kBand of it
   // Within it, the time constant of the jerk that steers the state [s], and the share of U+ below
   // which that jerk is 0.
   static constexpr double kBandSteerTime = 0.01;
