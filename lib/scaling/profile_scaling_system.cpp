@@ -392,10 +392,9 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   // kBandSteerTime, and none below kBandDeadJerk of U+: re-landing on a reference that curves, or
   // holding u'' until the state left the band and then landing, flipped the jerk's sign twice per
   // landing (puma560-torque2x 80.9 sign changes per second, 53.9 with the steering). Outside the
-  // band the filter lands back on the target. The band is at least kBand u/s wide: at low speed
-  // (below 1 u/s, where it was a share of 0.1 u/s at least) the target's curving left it every
-  // few samples (planar2-torque's stop onto u_f, planar2-recovery 19.5 -> 11.6 sign changes per
-  // second).
+  // band the filter lands back on the target. The band is at least kBand of kBandFloorSpeed
+  // wide: narrower at low speed, the target's curving left it every few samples (planar2-torque's
+  // stop onto u_f; planar2-recovery 19.5 -> 11.6 sign changes per second).
   const double speed_band = kBand * std::max(target_speed_, kBandFloorSpeed);
   const double acceleration_band = kBand * 10 * (bounds.ddx_max - bounds.ddx_min) / 2;
   // (Below the target only: the target is the most the path allows.)
