@@ -4,9 +4,10 @@
 // limits). Every sample of every run is checked: every interval reported valid, u never going
 // back, landing exactly on u_f when the run reaches it with 0.5 s to spare, every run at rest
 // short of u_f explained by a holding-torque note on its path, and kinematic limits
-// within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured). Asserted as measured: u
-// ahead of u_d by at most 0.02 (0.0146; the target is 1e-9 of u_f), samples outside the reported bounds (2.11) that the TSS
-// did not declare (kUndeclaredSamples). Torque excess and the jerk's sign changes are printed.
+// within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured), no sample outside the
+// reported bounds (2.11) that the TSS did not declare (the TSS issue's target). Asserted as
+// measured: u ahead of u_d by at most 0.02 (0.0031; the target is 1e-9 of u_f). Torque excess and
+// the jerk's sign changes are printed.
 
 #include <algorithm>
 #include <cmath>
@@ -29,9 +30,6 @@ namespace tss::scaling {
 namespace {
 
 constexpr int kCasesPerArm = 70;
-// Samples outside the reported bounds that the TSS did not declare, over an arm's 70 runs
-// (measured: planar2 0, PUMA 560 0, iiwa 7 2; the target is 0).
-constexpr long kUndeclaredSamples = 2;
 
 struct Worst {
   double kinematic = 0, torque = 0, lead = 0;
@@ -178,7 +176,7 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
   EXPECT_EQ(w.invalid, 0);
   EXPECT_EQ(w.creep, 0) << w.creeping;
   EXPECT_EQ(w.unexplained, 0) << w.unexplained_where;
-  EXPECT_LE(w.undeclared, kUndeclaredSamples) << w.undeclared_where;
+  EXPECT_EQ(w.undeclared, 0) << w.undeclared_where;
 }
 
 INSTANTIATE_TEST_SUITE_P(ThreeArms, RandomPaths, ::testing::Values("planar2", "puma560", "iiwa7"));
