@@ -196,7 +196,7 @@ std::vector<FigureJob> plan(const fs::path& scenarios_dir) {
       jobs.push_back({name, name + ".png", [main_figure](const fs::path& out) { main_figure->write(out); }});
       jobs.push_back({name + "-profile", name + "-profile.png",
                       [profile_figure](const fs::path& out) { profile_figure->write(out); }});
-      if (files[b].scenario().scaling_settings.method != scaling::ScalingMethod::reactive) {
+      if (picks_profile) {
         jobs.push_back({name + "-reactive", name + "-reactive.png",
                         [unscaled = files[a], scaled = with_method(files[b], scaling::ScalingMethod::reactive)](
                             const fs::path& out) { write_scaling_figure({unscaled, scaled}, out); }});

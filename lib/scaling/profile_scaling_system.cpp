@@ -306,19 +306,16 @@ double ProfileScalingSystem::ceiling_at(double u, double guess) {
   const auto settled = [](double v, double g) { return std::abs(g) <= kCeilingPrecision * v; };
   double lo = 0, g_lo = std::numeric_limits<double>::quiet_NaN();  // g(0) >= 0: not yet made
   double hi = std::numeric_limits<double>::infinity(), g_hi = 0;
-  double v = guess;
   if (guess > 0) {
     const double g = speed_cap_at(u, guess, planned_) - guess;
     if (settled(guess, g)) return guess + std::min(0.0, g);
     (g >= 0 ? lo : hi) = guess;
     (g >= 0 ? g_lo : g_hi) = g;
   }
-  if (std::isnan(g_lo)) {
-    g_lo = speed_cap_at(u, 0.0, planned_);
-    v = std::isinf(hi) ? g_lo : lo + g_lo * (hi - lo) / (g_lo - g_hi);
-  } else {
-    v = lo + g_lo;  // the cap anchored at lo
-  }
+  if (std::isnan(g_lo)) g_lo = speed_cap_at(u, 0.0, planned_);
+  // A secant through the bracket; until there is one, a step to the cap anchored at lo.
+  const auto next = [&] { return std::isinf(hi) ? lo + g_lo : lo + g_lo * (hi - lo) / (g_lo - g_hi); };
+  double v = next();
   int side = 0;  // the end moved last: +1 lo, -1 hi
   for (int k = 0; k < kCeilingSteps && v > lo && v < hi; ++k) {
     const double g = speed_cap_at(u, v, planned_) - v;
@@ -335,8 +332,7 @@ double ProfileScalingSystem::ceiling_at(double u, double guess) {
       side = -1;
     }
     if (!std::isinf(hi) && hi - lo <= kCeilingPrecision * hi) break;
-    // A secant through the bracket; until there is one, a step to the cap anchored at lo.
-    v = std::isinf(hi) ? lo + g_lo : lo + g_lo * (hi - lo) / (g_lo - g_hi);
+    v = next();
   }
   return lo;
 }
@@ -385,7 +381,9 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   const double T = filter_.sample_time();
   const double near = std::clamp(1 - std::abs(now.dx - target_speed_) / (0.1 * target_speed_ + 1e-9), 0.0, 1.0);
   const double ddr = near * std::clamp(target_ddu_now_, 0.5 * bounds.ddx_min, 0.5 * bounds.ddx_max);
-  const double dddr = ddr == near * target_ddu_now_ ? near * target_dddu_now_ : 0.0;
+  // (The target's jerk only where its acceleration is not clamped.)
+  const bool unclamped = target_ddu_now_ >= 0.5 * bounds.ddx_min && target_ddu_now_ <= 0.5 * bounds.ddx_max;
+  const double dddr = unclamped ? near * target_dddu_now_ : 0.0;
   const filter::StopLimits limits{bounds.dddx_max, -bounds.dddx_min, bounds.ddx_max - ddr, ddr - bounds.ddx_min};
   // Within a band about the target the reference commands a jerk (filter::landing_reference)
   // that steers u' to the middle of the band and u'' to the ramp's, with time constant
