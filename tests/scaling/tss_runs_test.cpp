@@ -4,9 +4,11 @@
 // commanded torque and its rate) holds within the tolerances below, u follows the path and only
 // delays (never ahead of u_d), and the unscaled run of the same case does violate a limit.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -197,6 +199,46 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
               run.summary.status_samples[3], run.summary.status_samples[4],
               static_cast<double>(flips) / std::max(1e-9, static_cast<double>(moving) * s.header.sample_time),
               end_gap);
+}
+
+// The TSS issue asks the torque and torque rate to hold within 1e-3 of their limits with the
+// exact model and no sensor noise. Every scaled scenario of the directory (harder pairs and the
+// third arm included), the sensor's noise and quantisation set to 0 (the Kalman filter kept as
+// the scenario tunes it), the controller's model the plant's (mass_scale 1), the profile method. Not met yet: the IDC's feedback answers each
+// fast change of u'' a period late (the plant lags the command), which the reserve, measured on
+// the noise, does not cover; 7.4e-3 measured on puma560-torque4x (docs/tss.md#what-holds-and-what-does-not).
+// Asserted as measured, so that it does not grow.
+constexpr double kNoiseFreeTorqueTolerance = 0.008;
+
+TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
+  const std::filesystem::path dir = TSS_SOURCE_DIR "/scenarios/manipulator";
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 12 && name.compare(name.size() - 12, 12, "-scaled.yaml") == 0) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 20u);
+  double worst = 0;
+  std::string worst_where;
+  for (const auto& file : files) {
+    auto s = load(file, ScalingMethod::profile);
+    ASSERT_EQ(s.controller.mass_scale, 1.0) << file;
+    std::fill(s.sensor.noise_std.begin(), s.sensor.noise_std.end(), 0.0);
+    std::fill(s.sensor.quantisation.begin(), s.sensor.quantisation.end(), 0.0);
+    const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
+    // Kinematic limits are not judged here (a tolerance of 1: their excess is never positive).
+    const Excess e = judge(s, run.trace, 1.0, 0, 0);
+    std::printf("%s, no noise: torque or torque-rate excess %.3g of the limit (%s)\n", s.header.name.c_str(),
+                e.worst, e.where.c_str());
+    if (e.worst > worst) {
+      worst = e.worst;
+      worst_where = s.header.name + ", " + e.where;
+    }
+  }
+  std::printf("largest torque or torque-rate excess without noise: %.3g (%s); the issue's target 1e-3\n", worst,
+              worst_where.c_str());
+  EXPECT_LE(worst, kNoiseFreeTorqueTolerance) << worst_where;
 }
 
 // The high-speed feasibility problem (thesis §2.4) happens on the PUMA's torque case: at speed
