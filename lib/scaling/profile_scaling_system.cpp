@@ -210,18 +210,56 @@ double ProfileScalingSystem::target_x_at(std::size_t i) {
     there.dddx_min = std::max(there.dddx_min,
                               intervals_at(u, v, ddu, planned_, kBoundsOnly, elsewhere_sample_).bounds.dddx_min);
   }
-  // The brake from a speed s covers about s tau by time tau, so the largest s that it keeps under
-  // the profile is a fixed point: bisection on s in [0, v] (feasible speeds form an interval),
-  // to 1e-6 of v.
-  double lo = 0, hi = v;
-  if (profile_speed_ahead(u, hi, 0.0, there, kBrakeShare) < hi) {
-    for (int k = 0; k < 20 && hi - lo > 1e-6 * hi; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (profile_speed_ahead(u, mid, 0.0, there, kBrakeShare) >= mid ? lo : hi) = mid;
-    }
-    hi = lo;
-  }
+  const double hi = braked_speed(i, v, -kTargetShare * there.ddx_min, -kTargetShare * there.dddx_min);
   return x = hi * hi;
+}
+
+double ProfileScalingSystem::braked_speed(std::size_t i, double v, double D, double J) const {
+  // The brake: u'' from 0 down to -D at the jerk J over t1 = D / J, then held. Checked at every
+  // node ahead (the profile is linear in u'^2 between nodes) until the brake from the fastest
+  // speed still admitted stops; at a node d ahead with profile speed p, the start speed s_w that
+  // reaches it at p exactly:
+  //   after the ramp (reached at s t1 - D t1^2 / 6, at the speed s - D t1 / 2), u'^2 falls
+  //   linearly in u: (s - D t1 / 2)^2 - 2 D (d - s t1 + D t1^2 / 6) = p^2, a quadratic in s;
+  //   on the ramp, at the time tau: d = s tau - J tau^3 / 6 and p = s - J tau^2 / 2, so
+  //   J tau^3 / 3 + p tau = d (increasing in tau: Newton from above converges from above) and
+  //   s = p + J tau^2 / 2.
+  // The speed at a node grows with s, so the largest s is the least s_w. (Before, a bisection on s
+  // against the profile's minimum over 8 pieces of the brake counted each piece's loss of speed
+  // from its start only: the target fell in steps of up to 0.3 u/s, and its acceleration jumped
+  // between 0 and the brake's at every step: puma560-torque2x.)
+  const double t1 = D / J, onset = D * t1, ramp_loss = onset / 2, ramp_back = onset * t1 / 6;
+  // (To rest with u'' back at 0: beyond it no node constrains s.)
+  const auto stop_distance = [&](double s) { return s >= onset ? s * (t1 + s / D) / 2 : s * std::sqrt(s / J); };
+  const std::vector<double>& xbar = profile_.squared_speed();
+  const double h = table_.spacing();
+  double best = v;
+  for (std::size_t k = i + 1; k < xbar.size(); ++k) {
+    const double d = h * static_cast<double>(k - i);
+    if (d >= stop_distance(best)) break;
+    // (A brake that reaches p at the node started at p or faster: nodes at or above the best
+    // speed so far cannot lower it.)
+    if (xbar[k] >= best * best) continue;
+    const double p = std::sqrt(xbar[k]);
+    double s = 0.5 * (std::sqrt(onset * onset * (4.0 / 3.0) + 4 * (p * p + 2 * D * d)) - onset);
+    if (p == 0) {
+      // Rest (u_f): u'' must be back at 0 there too, so the brake ends with its ramp up, and
+      // covers s (t1 + s / D) / 2, or s sqrt(s / J) where it never reaches D. (Without the
+      // ramp up, u ran 2e-6 past u_f and back on puma560-limit-change.)
+      s = 0.5 * (std::sqrt(onset * onset + 8 * D * d) - onset);
+      if (s < onset) s = std::cbrt(d * d * J);
+    } else if (s < ramp_loss || s * t1 - ramp_back > d) {
+      double tau = std::min(std::cbrt(3 * d / J), d / p);  // both at or above the root
+      for (int n = 0; n < kNewtonSteps; ++n) {
+        const double step = (J * tau * tau * tau / 3 + p * tau - d) / (J * tau * tau + p);
+        tau -= step;
+        if (step <= kNewtonPrecision * tau) break;
+      }
+      s = p + J * tau * tau / 2;
+    }
+    best = std::min(best, s);
+  }
+  return best;
 }
 
 double ProfileScalingSystem::target_ddu_at(std::size_t i) {
@@ -337,40 +375,6 @@ double ProfileScalingSystem::ceiling_at(double u, double guess) {
   return lo;
 }
 
-double ProfileScalingSystem::profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds,
-                                                double share) const {
-  // The largest speed now from which a jerk-limited brake stays under the profile: u'' swings
-  // from its value down to S- at U- over t1, then holds S- (`share` of the given S-, U-). At a
-  // time tau into the brake the speed has fallen by lost(tau) and the path advanced by at most
-  // du tau, so the speed is min over tau of profile(u + du tau) + lost(tau), sampled at
-  // look_ahead_points times up to the stop.
-  const double jerk = -bounds.dddx_min * share, decel = -bounds.ddx_min * share;
-  const double t1 = (std::max(ddu, -decel) + decel) / jerk;
-  const auto lost = [&](double tau) {
-    const double ramp = std::min(tau, t1);
-    return -ddu * ramp + jerk * ramp * ramp / 2 + decel * std::max(0.0, tau - t1);
-  };
-  // The stop: lost(t_stop) = du (past t1 the loss grows linearly).
-  double t_stop = t1;
-  if (lost(t1) >= du) {
-    // within the ramp: jerk tau^2 / 2 - ddu tau = du
-    t_stop = (ddu + std::sqrt(ddu * ddu + 2 * jerk * du)) / jerk;
-  } else {
-    t_stop = t1 + (du - lost(t1)) / decel;
-  }
-  // Over each piece [tau_{j-1}, tau_j] the loss is at least lost(tau_{j-1}) and the profile at
-  // least its minimum over the distance covered: a lower bound that misses no dip of the profile.
-  double speed = profile_.max_speed(u);
-  const int points = settings_.look_ahead_points;
-  double before = 0;
-  for (int j = 1; j <= points; ++j) {
-    const double tau = t_stop * j / points;
-    speed = std::min(speed, profile_.min_speed(u + du * before, u + du * tau) + lost(before));
-    before = tau;
-  }
-  return speed;
-}
-
 filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now, const filter::Bounds& bounds) {
   // A ramp at the target speed, placed so that the filter's fastest change of speed onto it
   // ends exactly on it (the state is on its braking surface): tracking it is a pure change of
@@ -413,19 +417,30 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   return {now.x + stop.offset, target_speed_, ddr};
 }
 
-double ProfileScalingSystem::pass_of_reference(const filter::JerkFilter& stepped, const filter::Reference& reference,
-                                               const filter::Bounds& bounds) const {
-  // The filter lands on the reference within a few periods: stepped on a copy for kAimHorizon
-  // periods, the reference moving as the parabola it is.
+double ProfileScalingSystem::pass_of_desired(const filter::JerkFilter& stepped, const path::ParameterState& desired,
+                                             double aim, const filter::Bounds& bounds) const {
+  // u_d as the cubic of its derivatives now (a negative jerk of u_d puts it behind its parabola:
+  // measured against the parabola, a landing that passed u_d was not seen). The filter follows
+  // it, `aim` behind, on a copy, long enough for the landing: the jerk bound's change of u'' and
+  // of u' onto u_d's.
   const double T = filter_.sample_time();
   const auto at = [&](double t) {
-    return filter::Reference{reference.r + t * (reference.dr + t * reference.ddr / 2), reference.dr + t * reference.ddr,
-                             reference.ddr};
+    return filter::Reference{desired.u + t * (desired.du + t * (desired.ddu / 2 + t * desired.dddu / 6)),
+                             desired.du + t * (desired.ddu + t * desired.dddu / 2), desired.ddu + t * desired.dddu};
   };
+  const filter::State& s = stepped.state();
+  const double jerk = std::min(-bounds.dddx_min, bounds.dddx_max);
+  const double landing = std::abs(s.ddx - desired.ddu) / jerk + 2 * std::sqrt(std::abs(s.dx - desired.du) / jerk);
+  const int horizon = std::clamp(static_cast<int>(std::ceil(landing / T)), kAimHorizon, kAimHorizonMax);
   filter::JerkFilter ahead = stepped;
+  filter::Bounds braking = bounds;
+  braking.ddx_min *= kAimBrakeShare;
+  braking.dddx_min *= kAimBrakeShare;
   double passed = ahead.state().x - at(T).r;
-  for (int k = 2; k <= kAimHorizon; ++k) {
-    ahead.step(at((k - 1) * T), bounds);
+  for (int k = 2; k <= horizon; ++k) {
+    filter::Reference reference = at((k - 1) * T);
+    reference.r -= aim;
+    ahead.step(reference, braking);
     passed = std::max(passed, ahead.state().x - at(k * T).r);
   }
   return passed;
@@ -638,6 +653,9 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   filter::Bounds chosen_bounds = bounds;
   filter::Sample sample;
   Landing speed_landing, upper_landing, lower_landing;
+  const bool aim = catching_up && input.desired.u - now.x > kAimGap * path_->length() && input.desired.du > 0;
+  double aimed_behind = aim ? aimed_behind_ : 0.0;  // [u]
+  if (aimed_behind > 0) desired.r -= aimed_behind;
   for (int attempt = 0, aimed = 0;;) {
     filter::Bounds toward_desired = bounds, toward_rest = bounds;
     toward_desired.ddx_min = std::max(bounds.ddx_min, desired_ddu_min);
@@ -645,13 +663,27 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     const filter::Reference candidates[] = {desired, speed_reference(now, bounds), {path_->length(), 0.0, 0.0}};
     const filter::Bounds* candidate_bounds[] = {&toward_desired, &bounds, &toward_rest};
     double smallest = std::numeric_limits<double>::infinity();
-    std::size_t chosen = 0;
     for (std::size_t c = 0; c < 3; ++c) {
       filter::JerkFilter trial = filter_;
-      const filter::Sample s = trial.step(candidates[c], *candidate_bounds[c]);
+      filter::Sample s = trial.step(candidates[c], *candidate_bounds[c]);
+      // (The filter's minimum-time landing can pass its reference: puma560-torque 4e-6 after a
+      // catch-up. Aimed before the choice, whichever candidate is taken: following the target
+      // speed also led into states from which u_d's landing passed it (planar2-jerk 4e-4). Only
+      // while u_d moves (at rest on u_f, rest and u_d are one) and u is more than kAimGap behind
+      // it (on u_d itself, rounding and the osculating reference re-aimed it every period).)
+      while (c == 0 && aim && aimed < kAimSteps) {
+        double passed = pass_of_desired(trial, input.desired, aimed_behind, toward_desired);
+        // (Short of u_d: the aim of the period before given back as far as it is short.)
+        if (passed < -kAimTolerance * path_->length() && aimed_behind > 0) passed = std::max(passed, -aimed_behind);
+        else if (!(passed > kAimTolerance * path_->length())) break;
+        aimed_behind += passed;
+        desired.r -= passed;
+        ++aimed;
+        trial = filter_;
+        s = trial.step(desired, toward_desired);
+      }
       if (s.jerk < smallest) {
         smallest = s.jerk;
-        chosen = c;
         sample = s;
         chosen_filter = trial;
         chosen_bounds = *candidate_bounds[c];
@@ -659,18 +691,6 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     }
     if (recovering_ || attempt == kAnticipationSteps) break;
     const filter::State& then = chosen_filter.state();
-    // (The filter's minimum-time landing can pass its reference by a share of U+ T^3:
-    // puma560-torque 4e-6 after a catch-up. Not on u_d itself, where rounding and the osculating
-    // reference re-aimed it every period, nor at rest on u_f, where rest and u_d are one.)
-    if (aimed < kAimSteps && chosen == 0 && catching_up && input.desired.u - now.x > kAimGap * path_->length() &&
-        input.desired.u < path_->length()) {
-      const double passed = pass_of_reference(chosen_filter, desired, *candidate_bounds[0]);
-      if (passed > kAimTolerance * path_->length()) {
-        desired.r -= passed;
-        ++aimed;
-        continue;
-      }
-    }
     const filter::Bounds there = bounds_at(then, anticipated_, kBoundsOnly, next_state_sample_, FrictionAt::next).bounds;
     if (inside(then, there)) break;
     // Each narrowing aims at the landing whose own intervals hold it (a fixed point: the bound
@@ -687,6 +707,18 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     }
     ++attempt;
   }
+  // Arrival: within kAimGap of u_f, all but at rest, with u_d at rest there, the state steps onto
+  // rest on u_f exactly (with the jerk that takes u'' to 0, within U). The filter's landing leaves
+  // a residual (u'' of 4.4e-3 u/s^2 on a random PUMA 560 spline) about which it then dithers, u
+  // going back and forth by 7e-10.
+  const double length = path_->length(), T = filter_.sample_time();
+  if (input.desired.du == 0 && input.desired.u >= (1 - kAimGap) * length &&
+      std::abs(length - now.x) <= kAimGap * length && std::abs(now.dx) <= kAimGap * length / T &&
+      std::abs(now.ddx) <= 0.5 * std::min(-bounds.dddx_min, bounds.dddx_max) * T) {
+    chosen_filter.reset({length, 0.0, 0.0});
+    sample = {chosen_filter.state(), -now.ddx / T};
+  }
+  aimed_behind_ = aimed_behind;
   filter_ = chosen_filter;
   bounds = chosen_bounds;
   unsigned flags = static_cast<unsigned>(status);

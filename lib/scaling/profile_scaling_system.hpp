@@ -132,12 +132,14 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // Step 1 at the filter's current state: bounds_at (kept in at_state_), with S+ also where u''
   // would be back at zero; and the target speed there.
   filter::Bounds bounds_now(const filter::State& now);
-  // The largest speed from which a jerk-limited brake with `share` of the given S-, U- stays
-  // under the profile.
-  double profile_speed_ahead(double u, double du, double ddu, const filter::Bounds& bounds, double share) const;
   // The target of the speed reference on node i, made on first use for planned_: u'^2 [u^2/s^2],
   // and u'' along it [u/s^2].
   double target_x_at(std::size_t i);
+  // The largest speed at node i from which a brake with the deceleration D [u/s^2] reached at
+  // the jerk J [u/s^3] stays under the profile; at most v [u/s].
+  double braked_speed(std::size_t i, double v, double D, double J) const;
+  static constexpr int kNewtonSteps = 20;           // on the brake's ramp, at most
+  static constexpr double kNewtonPrecision = 1e-9;  // of the time on the ramp
   double target_ddu_at(std::size_t i);
   // The target interpolated at u: (speed, acceleration).
   std::pair<double, double> target_at(double u);
@@ -197,6 +199,8 @@ class ProfileScalingSystem final : public path::ParameterSource {
   std::vector<double> ceiling_;  // the profile's speed ceiling on the nodes [u/s]
   // Share of the current S-, U- that the brake in the target speed assumes.
   static constexpr double kBrakeShare = 0.8;
+  // Share of the node's S-, U- that the node targets' brake assumes (target_x_at).
+  static constexpr double kTargetShare = 0.64;
   // Share of S- (at rest at u_f, or where a brake onto u_d ends) that those brakes are planned with.
   static constexpr double kBrakeEndShare = 0.9;
   // S- at rest at u_f, a function of effective_ alone: made for effective_version_ rest_version_
@@ -209,11 +213,16 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr int kAnticipationSteps = 4;
   // Times a step on u_d that would pass it is aimed behind and made again (step 2).
   static constexpr int kAimSteps = 4;
-  // How far the filter `stepped` (one period on, following `reference` within `bounds`) runs
-  // past that reference (> 0) within kAimHorizon periods, at most.
-  double pass_of_reference(const filter::JerkFilter& stepped, const filter::Reference& reference,
-                           const filter::Bounds& bounds) const;
+  // How far the filter `stepped` (one period on, following u_d `aim` behind within `bounds`)
+  // runs past u_d (> 0) until it has landed (kAimHorizon to kAimHorizonMax periods), at most.
+  double pass_of_desired(const filter::JerkFilter& stepped, const path::ParameterState& desired, double aim,
+                         const filter::Bounds& bounds) const;
   static constexpr int kAimHorizon = 8;
+  static constexpr int kAimHorizonMax = 50;
+  // Share of S-, U- the look-ahead brakes with: the periods it stands for narrow them further
+  // (the anticipation, the brake's end). With all of them, u ran 2.7e-4 ahead of u_d on
+  // puma560-recovery.
+  static constexpr double kAimBrakeShare = 0.8;
   static constexpr double kAimTolerance = 1e-11;  // of u_f: a pass below it is rounding
   static constexpr double kAimGap = 1e-9;  // of u_f: u behind u_d by more is catching up
   // Narrowed this share of a bound (at least 1) inside it, for what the anticipation does not
@@ -247,6 +256,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr double kReplanInterval = 0.05;  // [s]
   double last_plan_time_ = 0;  // [s]
   filter::State last_state_;
+  double aimed_behind_ = 0;  // the aim of the period before, from which the next one starts [u]
 };
 
 }  // namespace tss::scaling

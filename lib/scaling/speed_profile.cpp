@@ -1,7 +1,6 @@
 #include "scaling/speed_profile.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 #include "scaling/interval.hpp"
@@ -109,26 +108,6 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
     }
     xbar_[static_cast<std::size_t>(i)] = x;
   }
-  minima_.assign(1, xbar_);
-  for (std::size_t width = 2; width <= xbar_.size(); width *= 2) {
-    const std::vector<double>& half = minima_.back();
-    std::vector<double> level(xbar_.size() - width + 1);
-    for (std::size_t i = 0; i < level.size(); ++i) level[i] = std::min(half[i], half[i + width / 2]);
-    minima_.push_back(std::move(level));
-  }
-}
-
-double SpeedProfile::min_speed(double u0, double u1) const {
-  // The interpolation is linear between nodes, so its minimum is at an end or a node inside.
-  double x = std::min(max_speed(u0), max_speed(u1));
-  const auto last = static_cast<double>(xbar_.size() - 1);
-  const double first_node = std::ceil(std::max(0.0, u0 / spacing_)), last_node = std::floor(std::min(last, u1 / spacing_));
-  if (first_node <= last_node) {
-    const auto i = static_cast<std::size_t>(first_node), j = static_cast<std::size_t>(last_node);
-    const auto k = static_cast<std::size_t>(std::bit_width(j - i + 1) - 1);
-    x = std::min(x, std::sqrt(std::min(minima_[k][i], minima_[k][j + 1 - (std::size_t{1} << k)])));
-  }
-  return x;
 }
 
 double SpeedProfile::max_speed(double u) const {

@@ -44,8 +44,6 @@ class SpeedProfile {
 
   // sqrt(xbar) at u, linear in x between nodes [u/s]; 0 past the end.
   double max_speed(double u) const;
-  // The smallest max_speed over [u0, u1] (u0 <= u1), in O(1) from a sparse table of minima.
-  double min_speed(double u0, double u1) const;
   // Nodes where even rest admits no u'' within the limits (e.g. gravity exceeds a torque limit).
   int infeasible_nodes() const { return infeasible_nodes_; }
   const std::vector<double>& squared_speed() const { return xbar_; }
@@ -53,8 +51,6 @@ class SpeedProfile {
 
  private:
   std::vector<double> xbar_;
-  // minima_[k][i] = min of xbar over nodes i .. i + 2^k - 1
-  std::vector<std::vector<double>> minima_;
   double spacing_ = 1;
   int infeasible_nodes_ = 0;
 };

@@ -119,9 +119,7 @@ TEST(SpeedProfile, BrakingCurveOfAPointMass) {
     EXPECT_LE(worst, 1e-6) << "acceleration " << acceleration << ", torque " << torque;
     EXPECT_EQ(profile.infeasible_nodes(), 0);
   }
-  // The range minimum agrees with sampling.
-  EXPECT_NEAR(profile.min_speed(0.5, 1.7), profile.max_speed(1.7), 1e-12);
-  EXPECT_EQ(profile.max_speed(2.0), 0.0);
+  EXPECT_EQ(profile.max_speed(2.0), 0.0);  // past the last node's u: rest
 }
 
 TEST(SpeedProfile, GravityBeyondTheTorqueLimitIsReported) {
