@@ -40,9 +40,9 @@ constexpr double kLeadTolerance = 0.05;
 // u' dips below zero (measured: -0.047 u/s on puma560-jerk, 0 elsewhere).
 constexpr double kBackwardSpeedTolerance = 0.05;
 // |u - u_d| for a feasible time law: the look-ahead caps are slightly conservative (reactive:
-// measured 1.3e-5 and 1.6e-6); the profile method's speed targets more so, as measured: 0.013 on
-// planar2-line, 0.063 on puma560-spline (docs/tss.md#what-holds-and-what-does-not).
-constexpr double kFeasibleGap[2] = {5e-5, 0.07};
+// measured 1.3e-5 and 1.6e-6); the profile method's speed targets more so, as measured: 7.8e-4 on
+// planar2-line, 0.0086 on puma560-spline (docs/tss.md#what-holds-and-what-does-not).
+constexpr double kFeasibleGap[2] = {5e-5, 0.01};
 
 // The scenario with its TSS's method set: the tests name the method whose figures they assert.
 scenario::ManipulatorScenario load(const std::filesystem::path& file, ScalingMethod method) {
