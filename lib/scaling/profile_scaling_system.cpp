@@ -463,9 +463,12 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   filter::Bounds bounds = estimate.bounds;
   if (ddu > 0) {
     // S+ shrinks as the speed grows, and u'' can only come down at the jerk bound: take S+
-    // also at the point and speed where u'' would be back at zero, so it is not overshot.
-    const double release = ddu / -bounds.dddx_min;
-    const double du_later = du + ddu * release / 2;
+    // also at the point and speed where u'' would be back at zero, so it is not overshot;
+    // from the u'' this step can reach (from the current one, S+ fell from 78 to 0 in 5 periods
+    // near the high-speed cap of a random iiwa 7 spline while u'' still rose).
+    const double peak = std::max(ddu, std::min(ddu + bounds.dddx_max * filter_.sample_time(), bounds.ddx_max));
+    const double release = peak / -bounds.dddx_min;
+    const double du_later = du + peak * release / 2;
     const double u_later = std::min(path_->length(), u + (du + du_later) / 2 * release);
     // (With the friction the feedback supplies over that time: it moved S+ faster than u'' came down.)
     release_periods_ = static_cast<int>(std::ceil(release / filter_.sample_time()));
@@ -499,8 +502,12 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   const double reach = du * du / (2 * a) + du * a / (2 * j);
   for (int k = 1; k <= kAheadPoints; ++k) {
     const double d = reach * k / kAheadPoints;
-    // Anchored at the current speed: the speed model holds the damping's share there.
-    const double cap = speed_cap_at(std::min(path_->length(), u + d), du, effective_);
+    // Anchored at the speed the state will have there at most, the target there (the speed model
+    // holds the damping's share at its anchor): anchored at the current u', the caps moved with
+    // it, and the target by 0.03-0.04 u/s a period (iiwa7-torque4x: 81.7 jerk sign changes per
+    // second against 58.6).
+    const double ahead = std::min(path_->length(), u + d);
+    const double cap = speed_cap_at(ahead, std::min(du, target_at(ahead).first), effective_);
     target_speed_ = std::min(target_speed_, std::sqrt(cap * cap + 2 * a * d));
   }
   return bounds;
