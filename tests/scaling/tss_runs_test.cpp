@@ -206,7 +206,7 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
 // third arm included), the sensor's noise and quantisation set to 0 (the Kalman filter kept as
 // the scenario tunes it), the controller's model the plant's (mass_scale 1), the profile method. Not met yet: the IDC's feedback answers each
 // fast change of u'' a period late (the plant lags the command), which the reserve, measured on
-// the noise, does not cover; 8.4e-3 measured on iiwa7-torque (docs/tss.md#what-holds-and-what-does-not).
+// the noise, does not cover; 7.7e-3 measured on iiwa7-torque4x (docs/tss.md#what-holds-and-what-does-not).
 // Asserted as measured, so that it does not grow.
 constexpr double kNoiseFreeTorqueTolerance = 0.009;
 
