@@ -23,6 +23,9 @@ bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
 }
 
+// The narrower side of the jerk bound [u/s^3].
+double jerk_bound(const filter::Bounds& b) { return std::min(-b.dddx_min, b.dddx_max); }
+
 bool inside(const filter::State& s, const filter::Bounds& b) {
   return s.dx >= b.dx_min && s.dx <= b.dx_max && s.ddx >= b.ddx_min && s.ddx <= b.ddx_max;
 }
@@ -135,7 +138,7 @@ bool ProfileScalingSystem::inside_before_disturbance(const filter::State& now) {
   // How long u'' and u' need at the jerk and acceleration bounds to follow the intervals to where
   // they are now (a period at least).
   const filter::Bounds& b = at_state_;
-  const double jerk = std::min(-b.dddx_min, b.dddx_max);
+  const double jerk = jerk_bound(b);
   const double acceleration_gap = std::max({now.ddx - b.ddx_max, b.ddx_min - now.ddx, 0.0});
   const double speed_gap = std::max(now.dx - b.dx_max, 0.0);
   const double follow = filter_.sample_time() + acceleration_gap / jerk + speed_gap / std::max(-b.ddx_min, 1e-9);
@@ -241,21 +244,24 @@ double ProfileScalingSystem::braked_speed(std::size_t i, double v, double D, dou
     // speed so far cannot lower it.)
     if (xbar[k] >= best * best) continue;
     const double p = std::sqrt(xbar[k]);
-    double s = 0.5 * (std::sqrt(onset * onset * (4.0 / 3.0) + 4 * (p * p + 2 * D * d)) - onset);
+    double s = 0;
     if (p == 0) {
       // Rest (u_f): u'' must be back at 0 there too, so the brake ends with its ramp up, and
       // covers s (t1 + s / D) / 2, or s sqrt(s / J) where it never reaches D. (Without the
       // ramp up, u ran 2e-6 past u_f and back on puma560-limit-change.)
       s = 0.5 * (std::sqrt(onset * onset + 8 * D * d) - onset);
       if (s < onset) s = std::cbrt(d * d * J);
-    } else if (s < ramp_loss || s * t1 - ramp_back > d) {
-      double tau = std::min(std::cbrt(3 * d / J), d / p);  // both at or above the root
-      for (int n = 0; n < kNewtonSteps; ++n) {
-        const double step = (J * tau * tau * tau / 3 + p * tau - d) / (J * tau * tau + p);
-        tau -= step;
-        if (step <= kNewtonPrecision * tau) break;
+    } else {
+      s = 0.5 * (std::sqrt(onset * onset * (4.0 / 3.0) + 4 * (p * p + 2 * D * d)) - onset);
+      if (s < ramp_loss || s * t1 - ramp_back > d) {  // reached on the ramp
+        double tau = std::min(std::cbrt(3 * d / J), d / p);  // both at or above the root
+        for (int n = 0; n < kNewtonSteps; ++n) {
+          const double step = (J * tau * tau * tau / 3 + p * tau - d) / (J * tau * tau + p);
+          tau -= step;
+          if (step <= kNewtonPrecision * tau) break;
+        }
+        s = p + J * tau * tau / 2;
       }
-      s = p + J * tau * tau / 2;
     }
     best = std::min(best, s);
   }
@@ -429,7 +435,7 @@ double ProfileScalingSystem::pass_of_desired(const filter::JerkFilter& stepped, 
                              desired.du + t * (desired.ddu + t * desired.dddu / 2), desired.ddu + t * desired.dddu};
   };
   const filter::State& s = stepped.state();
-  const double jerk = std::min(-bounds.dddx_min, bounds.dddx_max);
+  const double jerk = jerk_bound(bounds);
   const double landing = std::abs(s.ddx - desired.ddu) / jerk + 2 * std::sqrt(std::abs(s.dx - desired.du) / jerk);
   const int horizon = std::clamp(static_cast<int>(std::ceil(landing / T)), kAimHorizon, kAimHorizonMax);
   filter::JerkFilter ahead = stepped;
@@ -721,7 +727,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   const double length = path_->length(), T = filter_.sample_time();
   if (input.desired.du == 0 && input.desired.u >= (1 - kAimGap) * length &&
       std::abs(length - now.x) <= kAimGap * length && std::abs(now.dx) <= kAimGap * length / T &&
-      std::abs(now.ddx) <= 0.5 * std::min(-bounds.dddx_min, bounds.dddx_max) * T) {
+      std::abs(now.ddx) <= 0.5 * jerk_bound(bounds) * T) {
     chosen_filter.reset({length, 0.0, 0.0});
     sample = {chosen_filter.state(), -now.ddx / T};
   }
