@@ -428,7 +428,7 @@ double ProfileScalingSystem::pass_of_desired(const filter::JerkFilter& stepped, 
   // u_d as the cubic of its derivatives now (a negative jerk of u_d puts it behind its parabola:
   // measured against the parabola, a landing that passed u_d was not seen). The filter follows
   // it, `aim` behind, on a copy, long enough for the landing: the jerk bound's change of u'' and
-  // of u' onto u_d's.
+  // of u' onto u_d's, the latter at the braking share of S- where that bounds it.
   const double T = filter_.sample_time();
   const auto at = [&](double t) {
     return filter::Reference{desired.u + t * (desired.du + t * (desired.ddu / 2 + t * desired.dddu / 6)),
@@ -436,12 +436,20 @@ double ProfileScalingSystem::pass_of_desired(const filter::JerkFilter& stepped, 
   };
   const filter::State& s = stepped.state();
   const double jerk = jerk_bound(bounds);
-  const double landing = std::abs(s.ddx - desired.ddu) / jerk + 2 * std::sqrt(std::abs(s.dx - desired.du) / jerk);
-  const int horizon = std::clamp(static_cast<int>(std::ceil(landing / T)), kAimHorizon, kAimHorizonMax);
-  filter::JerkFilter ahead = stepped;
   filter::Bounds braking = bounds;
   braking.ddx_min *= kAimBrakeShare;
   braking.dddx_min *= kAimBrakeShare;
+  // (The change of speed at the braking share of S- relative to u_d's acceleration, where that
+  // bounds it: without it, the landing of a fast catch-up was counted short and the pass after
+  // the horizon was not seen.)
+  const double speed_change = std::abs(s.dx - desired.du), room = desired.ddu - braking.ddx_min;
+  const double change_time = room <= 0 ? std::numeric_limits<double>::infinity()
+                             : speed_change >= room * room / jerk ? room / jerk + speed_change / room
+                                                                  : 2 * std::sqrt(speed_change / jerk);
+  const double landing = std::abs(s.ddx - desired.ddu) / jerk + change_time;
+  const int horizon = landing >= kAimHorizonMax * T ? kAimHorizonMax
+                                                    : std::max(kAimHorizon, static_cast<int>(std::ceil(landing / T)));
+  filter::JerkFilter ahead = stepped;
   double passed = ahead.state().x - at(T).r;
   for (int k = 2; k <= horizon; ++k) {
     filter::Reference reference = at((k - 1) * T);
@@ -449,7 +457,44 @@ double ProfileScalingSystem::pass_of_desired(const filter::JerkFilter& stepped, 
     ahead.step(reference, braking);
     passed = std::max(passed, ahead.state().x - at(k * T).r);
   }
+  // A landing longer than the horizon: from there on, so that the cost stays that of the horizon,
+  // the fastest stop of the motion relative to u_d's cubic (its jerk taken from the jerk bounds)
+  // where u_d still moves until that stop ends; where it does not, u's own fastest stop against
+  // where u_d stops (desired_stop). (Relative to the cubic alone, a braking room all but closed
+  // made the stop's distance, and the aim, thousands of u.)
+  if (landing > horizon * T) {
+    const filter::State& last = ahead.state();
+    const filter::Reference end = at(horizon * T);
+    const double moving = desired_stop_time(desired) - horizon * T;  // u_d's time left before it stops
+    const filter::StopLimits relative{braking.dddx_max - desired.dddu, desired.dddu - braking.dddx_min,
+                                      braking.ddx_max - end.ddr, end.ddr - braking.ddx_min};
+    const bool closing = last.dx > end.dr && relative.jerk_up > 0 && relative.jerk_down > 0 &&
+                         relative.room_up > 0 && relative.room_down > 0;
+    const filter::Stop stop =
+        closing ? filter::fastest_stop(last.dx - end.dr, last.ddx - end.ddr, relative, T) : filter::Stop{};
+    if (closing && stop.samples * T <= moving) {
+      passed = std::max(passed, last.x - end.r + stop.offset);
+    } else if (std::isfinite(moving) && last.dx > 0) {
+      const filter::StopLimits own{braking.dddx_max, -braking.dddx_min, braking.ddx_max, -braking.ddx_min};
+      passed = std::max(passed, last.x + filter::fastest_stop(last.dx, last.ddx, own, T).offset - desired_stop(desired));
+    }
+  }
   return passed;
+}
+
+double ProfileScalingSystem::desired_stop_time(const path::ParameterState& desired) {
+  // The first t > 0 at which du + ddu t + dddu t^2 / 2 = 0, the root written without
+  // cancellation; with dddu >= 0 that of the parabola, which comes first; none when ddu >= 0.
+  const double du = std::max(desired.du, 0.0), ddu = desired.ddu, dddu = std::min(desired.dddu, 0.0);
+  if (ddu >= 0 && dddu == 0) return std::numeric_limits<double>::infinity();
+  return 2 * du / (-ddu + std::sqrt(ddu * ddu - 2 * dddu * du));
+}
+
+double ProfileScalingSystem::desired_stop(const path::ParameterState& desired) const {
+  const double t = desired_stop_time(desired);
+  if (!std::isfinite(t)) return path_->length();
+  const double du = std::max(desired.du, 0.0), ddu = desired.ddu, dddu = std::min(desired.dddu, 0.0);
+  return std::clamp(desired.u + t * (du + t * (ddu / 2 + t * dddu / 6)), desired.u, path_->length());
 }
 
 BoundsEstimate ProfileScalingSystem::bounds_at(const filter::State& state, const JointLimits& limits,
@@ -673,7 +718,16 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     filter::Bounds toward_desired = bounds, toward_rest = bounds;
     toward_desired.ddx_min = std::max(bounds.ddx_min, desired_ddu_min);
     toward_rest.ddx_min = std::max(bounds.ddx_min, rest_ddu_min);
-    const filter::Reference candidates[] = {desired, speed_reference(now, bounds), {path_->length(), 0.0, 0.0}};
+    // Where u_d decelerates at least as hard as u may brake toward it, the filter cannot land on
+    // its parabola by braking; taken as a parabola, u_d would also turn back after its apex, so
+    // the filter brakes at its bound at once (puma560-torque2x: u' from 3.8 down to 1.0 while
+    // 1.6 u behind u_d). u_d is monotone: it stops where its cubic does (the apex of its parabola
+    // when its jerk is >= 0, which is short of where it stops). While u may brake no harder than
+    // u_d, u_d - u is concave in time, so u stays behind u_d if it stays behind that stop: the
+    // candidate is rest there.
+    const bool desired_stops = desired.ddr < 0 && desired.ddr <= toward_desired.ddx_min;
+    const filter::Reference toward_u_d = desired_stops ? filter::Reference{desired_stop(input.desired), 0.0, 0.0} : desired;
+    const filter::Reference candidates[] = {toward_u_d, speed_reference(now, bounds), {path_->length(), 0.0, 0.0}};
     const filter::Bounds* candidate_bounds[] = {&toward_desired, &bounds, &toward_rest};
     double smallest = std::numeric_limits<double>::infinity();
     for (std::size_t c = 0; c < 3; ++c) {
@@ -684,7 +738,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
       // speed also led into states from which u_d's landing passed it (planar2-jerk 4e-4). Only
       // while u_d moves (at rest on u_f, rest and u_d are one) and u is more than kAimGap behind
       // it (on u_d itself, rounding and the osculating reference re-aimed it every period).)
-      while (c == 0 && aim && aimed < kAimSteps) {
+      while (c == 0 && aim && !desired_stops && aimed < kAimSteps) {
         double passed = pass_of_desired(trial, input.desired, aimed_behind, toward_desired);
         // (Short of u_d: the aim of the period before given back as far as it is short.)
         if (passed < -kAimTolerance * path_->length() && aimed_behind > 0) passed = std::max(passed, -aimed_behind);

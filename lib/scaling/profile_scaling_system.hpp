@@ -213,6 +213,10 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr int kAnticipationSteps = 4;
   // Times a step on u_d that would pass it is aimed behind and made again (step 2).
   static constexpr int kAimSteps = 4;
+  // When and where u_d stops if it keeps decelerating (its cubic now, a positive jerk left out:
+  // short of it); infinity and u_f where it does not decelerate.
+  static double desired_stop_time(const path::ParameterState& desired);
+  double desired_stop(const path::ParameterState& desired) const;
   // How far the filter `stepped` (one period on, following u_d `aim` behind within `bounds`)
   // runs past u_d (> 0) until it has landed (kAimHorizon to kAimHorizonMax periods), at most.
   double pass_of_desired(const filter::JerkFilter& stepped, const path::ParameterState& desired, double aim,

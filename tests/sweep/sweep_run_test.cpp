@@ -97,8 +97,9 @@ TEST(SweepRun, TableHoldsEachRunsSummaryTheSameForAnyJobs) {
   for (const double t : motion["short-noscale"]) EXPECT_EQ(t, motion["short-noscale"][0]);
   EXPECT_GT(motion["short-noscale"][0], 0.45);
   EXPECT_LE(motion["short-noscale"][0], 0.5);
-  // (Measured with the profile method: 0.67-0.71 s.)
-  for (const double t : motion["short-scaled"]) EXPECT_GT(t, 1.2 * motion["short-noscale"][0]);
+  // (Measured with the profile method: 0.575-0.604 s; 0.67-0.71 s before its candidate of rest
+  // where u_d stops, docs/tss.md#online.)
+  for (const double t : motion["short-scaled"]) EXPECT_GT(t, 1.1 * motion["short-noscale"][0]);
   for (std::size_t i = 0; i < 4; ++i) EXPECT_LT(torque["short-scaled"][i], torque["short-noscale"][i]);
   // The statistics are those of the rows.
   for (const auto& [base, values] : torque) {
