@@ -25,9 +25,9 @@ void least_violation(const Interval& in, double reserve_low, double floor_high, 
   high = std::max(in.hi, floor_high);
 }
 
-// One cap condition, c v^k + beta v <= budget; the quadratic ones have beta = 0.
+// One cap condition, c v^k + gamma v^2 + beta v <= budget (k = 2 or 3; gamma = 0 for k = 2).
 struct Condition {
-  double c, beta, budget;
+  double c, gamma, beta, budget;
 };
 
 bool positive_finite(double x) { return x > 0 && std::isfinite(x); }
@@ -56,33 +56,37 @@ double BoundsEstimator::speed_cap(const PathPoint& p, const TorqueAlongPath& t, 
   const auto quadratic = [&](auto make) {
     Condition k = make(s_reserve, w_reserve);
     if (k.budget < 0) k = make(0.0, 0.0);
-    if (k.budget >= 0) cap = std::min(cap, speed_limit_quadratic(k.c, k.budget, cap));
+    if (k.budget >= 0) cap = std::min(cap, speed_limit_quadratic(k.c, k.beta, k.budget, cap));
   };
   const auto cubic = [&](auto make) {
     Condition k = make(s_reserve, w_reserve);
     if (k.budget < 0) k = make(0.0, 0.0);
-    if (k.budget >= 0) cap = std::min(cap, speed_limit_cubic(k.c, k.beta, k.budget, cap));
+    if (k.budget >= 0) cap = std::min(cap, speed_limit_cubic(k.c, k.gamma, k.beta, k.budget, cap));
   };
   for (Eigen::Index i = 0; i < dof_; ++i) {
     const double df = p.df[i], ddf = p.ddf[i], dddf = p.dddf[i];
-    const double a = t.a[i], b0 = t.b0[i], b2 = t.b2[i], spread = t.spread[i];
-    const double r0 = t.r0[i], r1 = t.r1[i], r1_ddu = t.r1_ddu[i], r3 = t.r3[i];
+    const double a = t.a[i], b0 = t.b0[i], b1 = t.b1[i], b2 = t.b2[i], spread = t.spread[i];
+    const double r0 = t.r0[i], r1 = t.r1[i], r1_ddu = t.r1_ddu[i], r2 = t.r2[i], r3 = t.r3[i];
     using std::max;
-    quadratic([&](double s, double) { return Condition{ddf, 0, lim.acceleration_max[i] - max(0.0, -df * s)}; });
-    quadratic([&](double s, double) { return Condition{-ddf, 0, -lim.acceleration_min[i] - max(0.0, df * s)}; });
-    quadratic([&](double s, double) { return Condition{b2, 0, lim.torque_max[i] - spread - b0 - max(0.0, -a * s)}; });
-    quadratic([&](double s, double) { return Condition{-b2, 0, b0 - lim.torque_min[i] - spread - max(0.0, a * s)}; });
-    cubic([&](double s, double w) {
-      return Condition{dddf, max(0.0, -3 * ddf * s), lim.jerk_max[i] - std::abs(df) * w};
+    quadratic([&](double s, double) { return Condition{ddf, 0, 0, lim.acceleration_max[i] - max(0.0, -df * s)}; });
+    quadratic([&](double s, double) { return Condition{-ddf, 0, 0, -lim.acceleration_min[i] - max(0.0, df * s)}; });
+    quadratic([&](double s, double) {
+      return Condition{b2, 0, b1, lim.torque_max[i] - spread - b0 - max(0.0, -a * s)};
+    });
+    quadratic([&](double s, double) {
+      return Condition{-b2, 0, -b1, b0 - lim.torque_min[i] - spread - max(0.0, a * s)};
     });
     cubic([&](double s, double w) {
-      return Condition{-dddf, max(0.0, 3 * ddf * s), -lim.jerk_min[i] - std::abs(df) * w};
+      return Condition{dddf, 0, max(0.0, -3 * ddf * s), lim.jerk_max[i] - std::abs(df) * w};
     });
     cubic([&](double s, double w) {
-      return Condition{r3, r1 + max(0.0, -r1_ddu * s), lim.torque_rate_max[i] - r0 - std::abs(a) * w};
+      return Condition{-dddf, 0, max(0.0, 3 * ddf * s), -lim.jerk_min[i] - std::abs(df) * w};
     });
     cubic([&](double s, double w) {
-      return Condition{-r3, -(r1 - max(0.0, r1_ddu * s)), r0 - std::abs(a) * w - lim.torque_rate_min[i]};
+      return Condition{r3, r2, r1 + max(0.0, -r1_ddu * s), lim.torque_rate_max[i] - r0 - std::abs(a) * w};
+    });
+    cubic([&](double s, double w) {
+      return Condition{-r3, -r2, -(r1 - max(0.0, r1_ddu * s)), r0 - std::abs(a) * w - lim.torque_rate_min[i]};
     });
   }
   return cap;
@@ -106,8 +110,8 @@ BoundsEstimate BoundsEstimator::estimate(const PathPoint& p, double du, double d
                                          const JointLimits& lim, SpeedCap cap) const {
   const Eigen::Index n = dof_;
   if (p.df.size() != n || p.ddf.size() != n || p.dddf.size() != n || t.a.size() != n || t.b.size() != n ||
-      t.b_rate.size() != n || t.spread.size() != n || t.b0.size() != n || t.b2.size() != n || t.r0.size() != n || t.r1.size() != n ||
-      t.r1_ddu.size() != n || t.r3.size() != n || lim.velocity_max.size() != n ||
+      t.b_rate.size() != n || t.spread.size() != n || t.b0.size() != n || t.b1.size() != n || t.b2.size() != n ||
+      t.r0.size() != n || t.r1.size() != n || t.r1_ddu.size() != n || t.r2.size() != n || t.r3.size() != n || lim.velocity_max.size() != n ||
       lim.acceleration_min.size() != n || lim.acceleration_max.size() != n || lim.jerk_min.size() != n ||
       lim.jerk_max.size() != n || lim.torque_min.size() != n || lim.torque_max.size() != n ||
       lim.torque_rate_min.size() != n || lim.torque_rate_max.size() != n || lim.velocity_min.size() != n) {

@@ -28,11 +28,12 @@
 //     With the speed model of torque_model.hpp each condition is a polynomial in v whose
 //     worst case over the box is at a corner (they are affine in u'', u'''):
 //       acceleration  f'' v^2 + max(0, -f' s) <= q''+,   -f'' v^2 + max(0, f' s) <= -q''-
-//       torque        b2 v^2 <= tau+ - b0 - max(0, -a s), -b2 v^2 <= b0 - tau- - max(0, a s)
+//       torque        b2 v^2 + b1 v <= tau+ - b0 - max(0, -a s),
+//                     -b2 v^2 - b1 v <= b0 - tau- - max(0, a s)
 //       jerk          f''' v^3 + max(0, -3 f'' s) v <= q'''+ - |f'| w,
 //                     -f''' v^3 + max(0, 3 f'' s) v <= -q'''- - |f'| w
-//       torque rate   r3 v^3 + (r1 + max(0, -r1_ddu s)) v <= tau'+ - r0 - |a| w,
-//                     -r3 v^3 - (r1 - max(0, r1_ddu s)) v <= r0 - |a| w - tau'-
+//       torque rate   r3 v^3 + r2 v^2 + (r1 + max(0, -r1_ddu s)) v <= tau'+ - r0 - |a| w,
+//                     -r3 v^3 - r2 v^2 - (r1 - max(0, r1_ddu s)) v <= r0 - |a| w - tau'-
 //     The quadratic ones are solved in closed form, the cubic ones by speed_cap.hpp. A
 //     condition that fails at rest with the reserve is retried without it (s = w = 0); one that
 //     fails at rest even so is not a speed problem and gives no cap; (b) handles it.

@@ -326,11 +326,16 @@ void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample
       }
     }
   }
-  t.b0 = t.b - p.b * (du * du);
+  // (The damping's share exactly in the speed: held at the anchor instead, the cap at a point
+  // moved by up to ten times a change of the anchor's speed, and where it was anchored at the
+  // current u', the target moved with the state in a cycle of about 11 periods, iiwa7-torque4x.)
+  t.b1 = p.d;
+  t.b0 = t.b - (p.b * du + p.d) * du;
   t.r3 = p.db;
+  t.r2 = p.dd;
   t.r1 = p.dc;
   t.r1_ddu = p.da + 2 * p.b;
-  t.r0 = t.b_rate - t.r3 * (du * du * du) - (t.r1 + t.r1_ddu * ddu) * du;
+  t.r0 = t.b_rate - ((t.r3 * du + t.r2) * du + t.r1 + t.r1_ddu * ddu) * du;
 }
 
 BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double ddu, const JointLimits& limits,
@@ -784,6 +789,12 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
       std::abs(now.ddx) <= 0.5 * jerk_bound(bounds) * T) {
     chosen_filter.reset({length, 0.0, 0.0});
     sample = {chosen_filter.state(), -now.ddx / T};
+  } else if (chosen_filter.state().x < now.x && std::abs(now.ddx) <= jerk_bound(bounds) * T) {
+    // A step that would take u back holds it where it is, at rest: the filter keeps u' >= 0 at
+    // the samples only, and landing on rest with u'' at -1.5 u/s^2, u' turned negative within
+    // the period (u back by 7e-8 on a random PUMA 560 spline).
+    chosen_filter.reset({now.x, 0.0, 0.0});
+    sample = {now, -now.ddx / T};
   }
   aimed_behind_ = aimed_behind;
   filter_ = chosen_filter;

@@ -5,21 +5,41 @@
 
 namespace tss::scaling {
 
-double speed_limit_quadratic(double c2, double budget, double ceiling) {
-  if (!(c2 > 0)) return ceiling;
-  return std::min(ceiling, std::sqrt(budget / c2));
+double speed_limit_quadratic(double c2, double c1, double budget, double ceiling) {
+  if (c1 == 0) return c2 > 0 ? std::min(ceiling, std::sqrt(budget / c2)) : ceiling;
+  // The smaller positive root 2 budget / (c1 + sqrt(c1^2 + 4 c2 budget)), written without
+  // cancellation; none where the discriminant is negative or the root is not positive.
+  const double discriminant = c1 * c1 + 4 * c2 * budget;
+  if (discriminant < 0) return ceiling;
+  const double denominator = c1 + std::sqrt(discriminant);
+  if (!(denominator > 0)) return ceiling;
+  return std::min(ceiling, 2 * budget / denominator);
 }
 
-double speed_limit_cubic(double alpha, double beta, double budget, double ceiling) {
-  const auto p = [&](double v) { return (alpha * v * v + beta) * v - budget; };
-  const auto dp = [&](double v) { return 3 * alpha * v * v + beta; };
-  // Stationary point of p at v_c^2 = -beta / (3 alpha), when positive.
-  double split = ceiling;
-  if (alpha != 0 && -beta / alpha > 0) split = std::min(ceiling, std::sqrt(-beta / (3 * alpha)));
-  const double ends[2] = {split, ceiling};
+double speed_limit_cubic(double alpha, double gamma, double beta, double budget, double ceiling) {
+  const auto p = [&](double v) { return ((alpha * v + gamma) * v + beta) * v - budget; };
+  const auto dp = [&](double v) { return (3 * alpha * v + 2 * gamma) * v + beta; };
+  // Stationary points of p in (0, ceiling), ascending.
+  double ends[3] = {ceiling, ceiling, ceiling};
+  if (gamma == 0) {
+    if (alpha != 0 && -beta / alpha > 0) ends[0] = std::min(ceiling, std::sqrt(-beta / (3 * alpha)));
+  } else if (alpha == 0) {
+    if (-beta / gamma > 0) ends[0] = std::min(ceiling, -beta / (2 * gamma));
+  } else {
+    const double discriminant = gamma * gamma - 3 * alpha * beta;
+    if (discriminant >= 0) {
+      const double q = -(gamma + std::copysign(std::sqrt(discriminant), gamma));  // 3 alpha v1 v2 = beta
+      double roots[2] = {q / (3 * alpha), beta / q};
+      if (roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+      int n = 0;
+      for (const double r : roots) {
+        if (r > 0 && r < ceiling) ends[n++] = r;
+      }
+    }
+  }
   double left = 0;
   for (const double right : ends) {
-    if (p(right) > 0) {
+    if (right > left && p(right) > 0) {
       // p(left) <= 0 < p(right) and p is monotone on [left, right]: one root inside.
       double lo = left, hi = right, v = right;
       for (int k = 0; k < 100 && hi - lo > 1e-12 * hi; ++k) {
@@ -37,7 +57,7 @@ double speed_limit_cubic(double alpha, double beta, double budget, double ceilin
       }
       return lo;
     }
-    left = right;
+    left = std::max(left, right);
   }
   return ceiling;
 }

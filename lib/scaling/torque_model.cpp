@@ -15,7 +15,7 @@ void ControllerState::resize(Eigen::Index dof) {
 }
 
 void TorqueAlongPath::resize(Eigen::Index dof) {
-  for (Eigen::VectorXd* v : {&a, &b, &b_rate, &spread, &b0, &b2, &r0, &r1, &r1_ddu, &r3}) v->setZero(dof);
+  for (Eigen::VectorXd* v : {&a, &b, &b_rate, &spread, &b0, &b1, &b2, &r0, &r1, &r1_ddu, &r2, &r3}) v->setZero(dof);
 }
 
 TorqueAlongPathBuilder::TorqueAlongPathBuilder(Eigen::Index dof) : dof_(dof) {
@@ -47,8 +47,8 @@ void TorqueAlongPathBuilder::build(const PathPoint& p, double du, double ddu, co
   if (model.dof() != n || p.f.size() != n || p.df.size() != n || p.ddf.size() != n || p.dddf.size() != n ||
       st.q.size() != n || st.dq.size() != n || st.ddq.size() != n || st.feedback.size() != n ||
       st.feedback_rate.size() != n || out.a.size() != n || out.b.size() != n || out.b_rate.size() != n ||
-      out.b0.size() != n || out.b2.size() != n || out.r0.size() != n || out.r1.size() != n ||
-      out.r1_ddu.size() != n || out.r3.size() != n) {
+      out.b0.size() != n || out.b1.size() != n || out.b2.size() != n || out.r0.size() != n || out.r1.size() != n ||
+      out.r1_ddu.size() != n || out.r2.size() != n || out.r3.size() != n) {
     throw std::invalid_argument("TorqueAlongPathBuilder::build: a vector does not have dof entries");
   }
 

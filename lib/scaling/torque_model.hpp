@@ -21,8 +21,8 @@
 // For the high-speed cap (bounds_estimator.hpp) the torque is also modelled as a function of
 // a hypothetical path speed v = u' under steady tracking (q' = f' v, q'' = f'' v^2 + f' u'')
 // near the current u, holding the feedback:
-//   tau (v, u'')       = a u''  + b0 + b2 v^2,
-//   tau'(v, u'', u''') = a u''' + r0 + (r1 + r1_ddu u'') v + r3 v^3,
+//   tau (v, u'')       = a u''  + b0 + b1 v + b2 v^2,
+//   tau'(v, u'', u''') = a u''' + r0 + (r1 + r1_ddu u'') v + r2 v^2 + r3 v^3,
 // with, writing a(s), b2(s), g(s) for the quantities below at the configuration reached
 // after moving s along the path from q^ (q^ + s f' + s^2/2 f'' + s^3/6 f''') and primes in s
 // for their derivatives:
@@ -30,10 +30,13 @@
 //   r3 = b2',  r1 = g',  r1_ddu = a' + 2 b2     (from d/dt = v d/ds + u'' d/dv + u''' d/du''),
 // the s-derivatives by a central difference over a step s whose Taylor terms each move a
 // joint by at most 1e-5 rad.
+// b1 and r2 are the viscous damping's share (D f' and its derivative along the path) where the
+// model separates it (the profile method's table; 0 here, where it stays in b0 and r0).
 // b0 and r0 anchor the model on the current state: at v = u', u'' = ddu it returns b and
 // b_rate exactly, so the feedback and any model/estimate mismatch enter as a constant.
-// Every vector has dof entries. Units: a [N m s^2 per u], b, b0 [N m], b2 [N m s^2 per u^2],
-// b_rate, r0 [N m/s], r1 [N m per u], r1_ddu [N m s^2 per u^2], r3 [N m s^2 per u^3].
+// Every vector has dof entries. Units: a [N m s^2 per u], b, b0 [N m], b1 [N m s per u],
+// b2 [N m s^2 per u^2], b_rate, r0 [N m/s], r1 [N m per u], r1_ddu, r2 [N m s^2 per u^2],
+// r3 [N m s^2 per u^3].
 
 #include <Eigen/Core>
 
@@ -58,7 +61,7 @@ struct TorqueAlongPath {
   // >= 0: the torque may lie anywhere within b +- spread, at the state and along the speed model
   // (a friction the feedback supplies over the coming periods; 0 for the reactive method) [N m].
   Eigen::VectorXd spread;
-  Eigen::VectorXd b0, b2, r0, r1, r1_ddu, r3;  // speed model for the high-speed cap
+  Eigen::VectorXd b0, b1, b2, r0, r1, r1_ddu, r2, r3;  // speed model for the high-speed cap
 
   void resize(Eigen::Index dof);
 };
