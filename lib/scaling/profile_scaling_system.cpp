@@ -559,7 +559,7 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   for (int k = 1; k <= kAheadPoints; ++k) {
     const double d = reach * k / kAheadPoints;
     // Anchored at the speed the state will have there at most, the target there (the speed model
-    // holds the damping's share at its anchor): anchored at the current u', the caps moved with
+    // holds the joints' friction at its anchor): anchored at the current u', the caps moved with
     // it, and the target by 0.03-0.04 u/s a period (iiwa7-torque4x: 81.7 jerk sign changes per
     // second against 58.6).
     const double ahead = std::min(path_->length(), u + d);
@@ -671,11 +671,18 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // keeps room for the anticipation's narrowing on its last samples. Never past the current u'',
   // so a brake under way goes on. Where the brake ends depends on the S- it brakes with: estimated
   // again with the S- found there.
+  //
+  // The closing speed counts what u' still gains while its acceleration relative to u_d's is
+  // brought to zero at the jerk bound: from a slower u' accelerating hard, the bound fell to
+  // kBrakeEndShare of S- at the brake's end only once u' had passed u_d's, too late for the
+  // landing (u 0.0025 past u_d on a random planar2 spline).
   double desired_ddu_min = bounds.ddx_min;
   const double du = std::max(now.dx, 0.0);
+  const double relative_ddu = std::max(0.0, now.ddx - input.desired.ddu);
+  const double closing = std::max(du - input.desired.du, du + relative_ddu * relative_ddu / (2 * jerk_bound(bounds)) - input.desired.du);
   double decel = -bounds.ddx_min, brake_end_time = 0;
-  for (int pass = 0; pass < kBrakeEndPasses && du > input.desired.du; ++pass) {
-    brake_end_time = catch_up_time(input.desired.u - now.x, du - input.desired.du, input.desired.ddu, decel);
+  for (int pass = 0; pass < kBrakeEndPasses && closing > 0; ++pass) {
+    brake_end_time = catch_up_time(input.desired.u - now.x, closing, input.desired.ddu, decel);
     const double t = brake_end_time;
     const double end_speed = std::clamp(input.desired.du + input.desired.ddu * t, 0.0, du);
     const double end_u = std::max(now.x, input.desired.u + (input.desired.du + input.desired.ddu * t / 2) * t);
