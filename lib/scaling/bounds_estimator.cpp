@@ -111,7 +111,8 @@ BoundsEstimate BoundsEstimator::estimate(const PathPoint& p, double du, double d
   const Eigen::Index n = dof_;
   if (p.df.size() != n || p.ddf.size() != n || p.dddf.size() != n || t.a.size() != n || t.b.size() != n ||
       t.b_rate.size() != n || t.spread.size() != n || t.b0.size() != n || t.b1.size() != n || t.b2.size() != n ||
-      t.r0.size() != n || t.r1.size() != n || t.r1_ddu.size() != n || t.r2.size() != n || t.r3.size() != n || lim.velocity_max.size() != n ||
+      t.r0.size() != n || t.r1.size() != n || t.r1_ddu.size() != n || t.r2.size() != n || t.r3.size() != n ||
+      lim.velocity_max.size() != n ||
       lim.acceleration_min.size() != n || lim.acceleration_max.size() != n || lim.jerk_min.size() != n ||
       lim.jerk_max.size() != n || lim.torque_min.size() != n || lim.torque_max.size() != n ||
       lim.torque_rate_min.size() != n || lim.torque_rate_max.size() != n || lim.velocity_min.size() != n) {

@@ -679,7 +679,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   double desired_ddu_min = bounds.ddx_min;
   const double du = std::max(now.dx, 0.0);
   const double relative_ddu = std::max(0.0, now.ddx - input.desired.ddu);
-  const double closing = std::max(du - input.desired.du, du + relative_ddu * relative_ddu / (2 * jerk_bound(bounds)) - input.desired.du);
+  const double closing = du + relative_ddu * relative_ddu / (2 * jerk_bound(bounds)) - input.desired.du;
   double decel = -bounds.ddx_min, brake_end_time = 0;
   for (int pass = 0; pass < kBrakeEndPasses && closing > 0; ++pass) {
     brake_end_time = catch_up_time(input.desired.u - now.x, closing, input.desired.ddu, decel);
