@@ -15,9 +15,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kUnbounded = 1e200;
 constexpr double kRelativeTolerance = 1e-12;
 
-// One constraint at a grid point: a ü + b x + s sqrt(x) <= r.
+// One constraint at a grid point: a ü + b x + s sqrt(x) + f min(1, k sqrt(x)) <= r (f, k: a
+// joint's Coulomb friction F sat(f' u' / v) on this side, k = |f'| / v).
 struct Row {
-  double a, b, s, r;
+  double a, b, s, r, f = 0, k = 0;
 };
 
 struct GridPoint {
@@ -35,7 +36,7 @@ Admissible admissible(const std::vector<Row>& rows, double x) {
   Admissible out{-kInf, kInf, -kInf};
   const double sx = std::sqrt(x);
   for (const Row& row : rows) {
-    const double rest = row.r - row.b * x - row.s * sx;
+    const double rest = row.r - row.b * x - row.s * sx - row.f * std::min(1.0, row.k * sx);
     if (row.a > 0) {
       out.high = std::min(out.high, rest / row.a);
     } else if (row.a < 0) {
@@ -99,19 +100,29 @@ std::optional<std::pair<double, double>> feasible_interval(const Violation& viol
   return std::make_pair(lo, hi);
 }
 
-// The rows of one pass: convex rows (s <= 0) as they are; a non-convex one (s > 0) with s sqrt(x)
-// dropped (relaxed) or replaced by s times the tangent of sqrt at x_ref (conservative).
+// The rows of one pass: convex rows (s <= 0, f <= 0) as they are; in a non-convex one the term
+// s sqrt(x) (s > 0) or f min(1, k sqrt(x)) (f > 0) dropped (relaxed) or replaced by a tangent
+// (conservative): of sqrt at x_ref, and of min(1, k sqrt(x)), which is 1 where k sqrt(x_ref) >= 1.
 std::vector<Row> pass_rows(const std::vector<Row>& raw, std::optional<double> x_ref) {
   std::vector<Row> out;
   out.reserve(raw.size());
   for (Row row : raw) {
+    const double t = x_ref ? std::sqrt(*x_ref) : 0.0;  // sqrt(x) <= t / 2 + x / (2 t)
     if (row.s > 0) {
       if (x_ref) {
-        const double t = std::sqrt(*x_ref);  // sqrt(x) <= t / 2 + x / (2 t)
         row.b += row.s / (2 * t);
         row.r -= row.s * t / 2;
       }
       row.s = 0;
+    }
+    if (row.f > 0) {
+      if (x_ref && row.k * t >= 1) {
+        row.r -= row.f;
+      } else if (x_ref) {
+        row.b += row.f * row.k / (2 * t);
+        row.r -= row.f * row.k * t / 2;
+      }
+      row.f = 0;
     }
     out.push_back(row);
   }
@@ -208,6 +219,7 @@ ToppraResult toppra(const path::Path& path, scaling::DynamicsModel& model, const
   Eigen::MatrixXd M(n, n);
   Eigen::VectorXd zero = Eigen::VectorXd::Zero(n), h0(n), h_plus(n), h_minus(n), minus_df(n);
   bool non_convex = false;
+  const CoulombFriction* friction_model = model.joint_friction();
   for (std::size_t i = 0; i <= intervals; ++i) {
     result.u[i] = i == intervals ? path.length() : static_cast<double>(i) * delta;
     path.evaluate(result.u[i], p);
@@ -221,15 +233,19 @@ ToppraResult toppra(const path::Path& path, scaling::DynamicsModel& model, const
     const Eigen::VectorXd b = M * p.ddf + 0.5 * (h_plus + h_minus) - h0;
     const Eigen::VectorXd d = 0.5 * (h_plus - h_minus);
     GridPoint& g = points[i];
-    const auto add = [&g](double ra, double rb, double rs, double rr) {
-      if (std::isfinite(rr)) g.rows.push_back({ra, rb, rs, rr});
+    const auto add = [&g](double ra, double rb, double rs, double rr, double rf = 0, double rk = 0) {
+      if (std::isfinite(rr)) g.rows.push_back({ra, rb, rs, rr, rf, rk});
     };
     for (Eigen::Index j = 0; j < n; ++j) {
+      // The joint's Coulomb friction F sat(f' u' / v), which the commanded torque carries.
+      const double friction = friction_model != nullptr && p.df[j] != 0
+                                  ? std::copysign(friction_model->torque[j], p.df[j]) : 0.0;
+      const double k = friction != 0 ? std::abs(p.df[j]) / friction_model->velocity : 0.0;
       add(p.df[j], p.ddf[j], 0, limits.acceleration_max[j]);
       add(-p.df[j], -p.ddf[j], 0, -limits.acceleration_min[j]);
-      add(a[j], b[j], d[j], limits.torque_max[j] - h0[j]);
-      add(-a[j], -b[j], -d[j], h0[j] - limits.torque_min[j]);
-      non_convex |= d[j] != 0;
+      add(a[j], b[j], d[j], limits.torque_max[j] - h0[j], friction, k);
+      add(-a[j], -b[j], -d[j], h0[j] - limits.torque_min[j], -friction, k);
+      non_convex |= d[j] != 0 || friction != 0;
       const double v = p.df[j] > 0 ? limits.velocity_max[j] : limits.velocity_min[j];
       if (p.df[j] != 0 && std::isfinite(v)) g.x_cap = std::min(g.x_cap, (v / p.df[j]) * (v / p.df[j]));
     }
@@ -278,6 +294,9 @@ double constraint_excess(const path::Path& path, scaling::DynamicsModel& model, 
   const Eigen::VectorXd ddq = p.df * ddu + p.ddf * x;
   Eigen::VectorXd tau(n);
   model.inverse_dynamics(p.f, dq, ddq, tau);
+  if (const CoulombFriction* friction = model.joint_friction()) {
+    for (Eigen::Index j = 0; j < n; ++j) tau[j] += friction->at(j, dq[j]);
+  }
   double worst = -kInf;
   const auto check = [&worst](double value, double lo, double hi) {
     double scale = 0;

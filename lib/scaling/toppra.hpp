@@ -9,7 +9,11 @@
 //   acceleration  f' ü + f'' x in [qdd-, qdd+],
 //   torque        a ü + b x + d sqrt(x) + c in [tau-, tau+],   a = M f', b = M f'' + C(f, f') f',
 //                 c = g(f), d = the part of h(f, f' u') linear in u' (viscous damping),
-//   velocity      f' sqrt(x) in [qd-, qd+] (u' >= 0: the sign of f'_j picks the side).
+//   velocity      f' sqrt(x) in [qd-, qd+] (u' >= 0: the sign of f'_j picks the side),
+// and where the model has joint friction (DynamicsModel::joint_friction), the torque carries
+// F_j sat(f'_j sqrt(x) / v) as the commanded torque does (fed forward or supplied by the
+// feedback): without it, the oracle bounded a motion the arm's torque limits cannot make
+// (puma560-torque2x: the TSS's profile, which counts the friction, lay about 35 % below it).
 // Jerk and torque rate are ignored, so the time is a lower bound on any jerk-limited motion
 // (up to the grid: constraints hold at grid points only; see profile_excess at midpoints).
 // Backward pass: K_N = {0} (rest at the end), K_i = {x : some ü is admissible at i and
@@ -18,7 +22,8 @@
 // The damping term d sqrt(x): on the side of a torque limit where it enters as -|d| sqrt(x) the
 // constraint is convex and is kept exactly; where it enters as +|d| sqrt(x) it is not convex,
 // and sqrt(x) is replaced by its tangent at a reference x* (>= sqrt(x), so conservative and
-// exact at x*). The first pass drops that term (a relaxation, time_relaxed <= the grid optimum);
+// exact at x*). The friction term F sat(...) likewise: kept where it enters with a minus sign,
+// replaced by its tangent (F where the friction is saturated at x*) where it enters with a plus. The first pass drops that term (a relaxation, time_relaxed <= the grid optimum);
 // later passes take x* from the previous pass's profile until the time settles. So x is
 // admissible at every grid point and time is within (time - time_relaxed) of the grid optimum.
 // Each point's feasible set in x is then an interval, found by bisection to 1e-12 relative.

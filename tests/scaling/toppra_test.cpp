@@ -86,6 +86,60 @@ TEST(Toppra, DoubleIntegratorBangBangConverges) {
   EXPECT_EQ(r.time, r.time_relaxed);  // no damping: one exact pass
 }
 
+// A point mass with Coulomb friction F sat(q' / v), which the commanded torque carries: it
+// accelerates at (tau - F) / m and brakes at (tau + F) / m (the friction helps the brake).
+class FrictionMass final : public scaling::DynamicsModel {
+ public:
+  FrictionMass(double mass, double friction, double velocity) : m_(mass) {
+    friction_.torque = scalar(friction);
+    friction_.velocity = velocity;
+  }
+  Eigen::Index dof() const override { return 1; }
+  void mass_matrix(const Eigen::VectorXd&, Eigen::MatrixXd& M) override { M(0, 0) = m_; }
+  void bias(const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& h) override { h[0] = 0; }
+  void inverse_dynamics(const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd& ddq,
+                        Eigen::VectorXd& tau) override {
+    tau[0] = m_ * ddq[0];
+  }
+  const CoulombFriction* joint_friction() const override { return &friction_; }
+
+ private:
+  double m_;
+  CoulombFriction friction_;
+};
+
+TEST(Toppra, CoulombFrictionSlowsTheStartAndHelpsTheBrake) {
+  const double L = 1.5, m = 2, tau = 10, F = 4;
+  auto limits = unlimited(1);
+  limits.torque_min = scalar(-tau);
+  limits.torque_max = scalar(tau);
+  const path::LinePath p = line_1d(L);
+  const double a1 = (tau - F) / m, a2 = (tau + F) / m;
+  const double exact = std::sqrt(2 * L * (1 / a1 + 1 / a2));
+  // (The friction ramps up over q' < v: 1e-4 rad/s costs the start a few microseconds.)
+  FrictionMass model(m, F, 1e-4);
+  for (const std::size_t n : {2000u, 20000u}) {
+    const ToppraResult r = toppra(p, model, limits, n);
+    ASSERT_EQ(r.status, ToppraStatus::ok);
+    const double error = relative_error(r.time, exact);
+    std::printf("mass with Coulomb friction, N = %zu: time %.8f s (relaxed %.8f s), exact %.8f s, relative "
+                "error %.2e\n", n, r.time, r.time_relaxed, exact, error);
+    // The grid's own error, below the exact time: the first interval takes u'' at rest, where the
+    // friction is 0 (constraints hold at the grid points only), tau / m instead of a1: it reaches
+    // x1 = 2 delta tau / m in 2 delta / sqrt(x1) instead of sqrt(x1) / a1 (measured 0.94 % of
+    // the time at N = 2000, 0.30 % at 20000; that estimate 0.97 % and 0.31 %).
+    const double delta = L / static_cast<double>(n), x1 = 2 * delta * tau / m;
+    const double head_start = std::sqrt(x1) / a1 - 2 * delta / std::sqrt(x1);
+    EXPECT_LE(r.time, exact * (1 + 1e-6));
+    EXPECT_LE(exact - r.time, 1.05 * head_start) << n;
+    EXPECT_LE(r.time_relaxed, r.time);
+    // Without the friction the same mass and limit: sqrt(4 L m / tau), faster.
+    EXPECT_GT(r.time, 1.05 * std::sqrt(4 * L * m / tau));
+    // The profile holds the torque with the friction on every grid point.
+    EXPECT_LE(profile_excess(p, model, limits, r, Sampling::grid_points), 1e-9);
+  }
+}
+
 TEST(Toppra, VelocityLimitGivesTheTrapezoid) {
   const double L = 1.5, A = 2, V = 1;  // V^2 / A < L: the speed limit is reached
   DampedMass mass(1, 0);
@@ -312,8 +366,9 @@ TEST(Toppra, MujocoArms) {
     if (s.scaling) {
       // The TSS also keeps jerk and torque rate, so it can only be slower (its torque tolerance aside).
       const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
-      // Measured: planar2-torque 0.70 s to 1 %, 1.63 s to 1e-5 (oracle 0.398 s); puma560-torque
-      // 1.12 s and 2.14 s (oracle 0.668 s, relaxed 0.653 s; the law asks 1.2 s).
+      // Measured: planar2-torque 0.448 s to 1 %, 0.496 s to 1e-5 (oracle 0.398 s); puma560-torque
+      // 1.072 s and 1.186 s (oracle 0.697 s with the joints' friction, 0.668 s without; relaxed
+      // 0.625 s; the law asks 1.2 s).
       const double tss = motion_time(run.trace, s.path->length(), 1e-5);
       std::printf("%s: TSS motion time to within 1 %% of u_f %.4f s, to within 1e-5 %.4f s\n", c.file,
                   motion_time(run.trace, s.path->length(), 0.01), tss);

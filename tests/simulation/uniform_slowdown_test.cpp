@@ -43,7 +43,8 @@ TEST(UniformSlowdown, PumaTorqueCase) {
   const auto s = load("puma560-torque-noscale.yaml");
   const auto found = fastest_uniform_slowdown(s);
   ASSERT_TRUE(found.has_value());
-  // Measured: k = 1.145 (end at 1.489 s, 1.374 s of motion; oracle 0.668 s, TSS 1.12 s to within 1 %).
+  // Measured: k = 1.108 (end at 1.441 s; oracle 0.697 s with the joints' friction, TSS 1.07 s to
+  // within 1 %).
   std::printf("puma560-torque: fastest uniform slow-down k = %.4f, u_d reaches u_f at %.4f s\n", found->slowdown,
               found->end_time);
   EXPECT_GT(found->slowdown, 1.05);
