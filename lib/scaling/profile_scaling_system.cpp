@@ -104,6 +104,8 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   trust_periods_ = static_cast<std::size_t>(std::max(1.0, std::ceil(kTrustTime / sample_time)));
   disturbance_history_.assign(std::max(follow_periods_max_, trust_periods_) + 1, Eigen::VectorXd::Zero(n));
   history_next_ = history_count_ = 1;
+  trusted_window_ = SlidingExtremes(n, trust_periods_);
+  trusted_window_.push(Eigen::VectorXd::Zero(n));  // the disturbance at the start
   trusted_low_.setZero(n);
   trusted_high_.setZero(n);
   anticipated_low_.setZero(n);
@@ -119,18 +121,6 @@ void ProfileScalingSystem::narrow_torque_limits(const Eigen::VectorXd& low, cons
     const double mid = 0.5 * (limits.torque_min[i] + limits.torque_max[i]) - 0.5 * (low[i] + high[i]);
     narrowed.torque_min[i] = std::min(mid, limits.torque_min[i] + held_back[i] - low[i]);
     narrowed.torque_max[i] = std::max(mid, limits.torque_max[i] - held_back[i] - high[i]);
-  }
-}
-
-void ProfileScalingSystem::trust_disturbance() {
-  // Toward a limit at once, away from it only once it has held for kTrustTime: the lowest and
-  // highest held disturbance over that time, this period's included.
-  const std::size_t size = disturbance_history_.size(), count = std::min(trust_periods_, history_count_);
-  trusted_low_ = trusted_high_ = held_disturbance_;
-  for (std::size_t k = 2; k <= count; ++k) {
-    const Eigen::VectorXd& d = disturbance_history_[(history_next_ + size - k) % size];
-    trusted_low_ = trusted_low_.cwiseMin(d);
-    trusted_high_ = trusted_high_.cwiseMax(d);
   }
 }
 
@@ -607,8 +597,12 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     history_count_ = std::min(history_count_ + 1, disturbance_history_.size());
     // A disturbance that takes the torque away from a limit is trusted only once it has held for
     // kTrustTime: a friction flip that the feedback supplies later than its model says showed as
-    // such a disturbance, which vanished while the TSS used it (puma560-torque2x, joint 1).
-    trust_disturbance();
+    // such a disturbance, which vanished while the TSS used it (puma560-torque2x, joint 1). Toward
+    // a limit at once, away from it only once it has held: the lowest and highest held
+    // disturbance over that time, this period's included.
+    trusted_window_.push(held_disturbance_);
+    trusted_low_ = trusted_window_.low();
+    trusted_high_ = trusted_window_.high();
     // effective_, anticipated_ and the last period's differ in their torque limits only (plan()
     // made them equal; the narrowing moves nothing else, and writes them whole): the last
     // period's torque limits are swapped out, not the whole limits copied.

@@ -48,6 +48,7 @@
 #include "scaling/limit_schedule.hpp"
 #include "scaling/path_dynamics.hpp"
 #include "scaling/scaling_settings.hpp"
+#include "scaling/sliding_extremes.hpp"
 #include "scaling/speed_profile.hpp"
 #include "scaling/torque_model.hpp"
 
@@ -90,8 +91,6 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // (low toward torque_min, high toward torque_max.)
   void narrow_torque_limits(const Eigen::VectorXd& low, const Eigen::VectorXd& high, const Eigen::VectorXd& held_back,
                             JointLimits& narrowed) const;
-  // trusted_low_, trusted_high_ from the history.
-  void trust_disturbance();
   // The path and the table at one u, kept with that u: an evaluation at the same u, bit for
   // bit, is read back instead of made again (docs/tss.md#online).
   struct PathSample {
@@ -187,6 +186,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   Eigen::VectorXd trusted_low_, trusted_high_, anticipated_low_, anticipated_high_;
   static constexpr double kTrustTime = 0.06;  // [s]
   std::size_t trust_periods_ = 1;
+  SlidingExtremes trusted_window_;  // held_disturbance_ over the last trust_periods_ periods
   double target_speed_ = 0;    // of the speed reference [u/s]
   double target_ddu_now_ = 0;  // its acceleration along the path at the current u [u/s^2]
   double target_dddu_now_ = 0;  // and its jerk there [u/s^3]

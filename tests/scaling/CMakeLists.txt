@@ -1,6 +1,7 @@
 add_executable(tss_scaling_tests
   joint_limits_test.cpp
   speed_cap_test.cpp
+  sliding_extremes_test.cpp
   torque_model_test.cpp
   bounds_estimator_test.cpp
   path_dynamics_test.cpp
