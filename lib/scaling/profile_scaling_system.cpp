@@ -102,12 +102,10 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   // At least this period's and the one before; the first holds the disturbance at the start, 0.
   follow_periods_max_ = static_cast<std::size_t>(std::max(1.0, std::ceil(kFollowTimeMax / sample_time)));
   trust_periods_ = static_cast<std::size_t>(std::max(1.0, std::ceil(kTrustTime / sample_time)));
-  disturbance_history_.assign(std::max(follow_periods_max_, trust_periods_) + 1, Eigen::VectorXd::Zero(n));
+  disturbance_history_.assign(follow_periods_max_ + 1, Eigen::VectorXd::Zero(n));
   history_next_ = history_count_ = 1;
   trusted_window_ = SlidingExtremes(n, trust_periods_);
   trusted_window_.push(Eigen::VectorXd::Zero(n));  // the disturbance at the start
-  trusted_low_.setZero(n);
-  trusted_high_.setZero(n);
   anticipated_low_.setZero(n);
   anticipated_high_.setZero(n);
   adopt_limits(limits_.at(0.0));
@@ -148,7 +146,7 @@ void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
   limits_in_force_ = &limits;
   effective_ = limits;
   ++effective_version_;
-  narrow_torque_limits(trusted_low_, trusted_high_, reserve_.torque, effective_);
+  narrow_torque_limits(trusted_window_.low(), trusted_window_.high(), reserve_.torque, effective_);
   for (Eigen::Index i = 0; i < limits.torque_min.size(); ++i) {
     const double rate = std::min(-limits.torque_rate_min[i], limits.torque_rate_max[i]);
     const double rate_reserve = std::min(reserve_.torque_rate[i], 0.9 * rate);
@@ -460,36 +458,31 @@ double ProfileScalingSystem::pass_of_desired(const filter::JerkFilter& stepped, 
   if (landing > horizon * T) {
     const filter::State& last = ahead.state();
     const filter::Reference end = at(horizon * T);
-    const double moving = desired_stop_time(desired) - horizon * T;  // u_d's time left before it stops
+    const DesiredStop desired_end = desired_stop(desired);
+    const double moving = desired_end.time - horizon * T;  // u_d's time left before it stops
     const filter::StopLimits relative{braking.dddx_max - desired.dddu, desired.dddu - braking.dddx_min,
                                       braking.ddx_max - end.ddr, end.ddr - braking.ddx_min};
-    const bool closing = last.dx > end.dr && relative.jerk_up > 0 && relative.jerk_down > 0 &&
-                         relative.room_up > 0 && relative.room_down > 0;
+    const bool stops_relative = last.dx > end.dr && relative.jerk_up > 0 && relative.jerk_down > 0 &&
+                                relative.room_up > 0 && relative.room_down > 0;
     const filter::Stop stop =
-        closing ? filter::fastest_stop(last.dx - end.dr, last.ddx - end.ddr, relative, T) : filter::Stop{};
-    if (closing && stop.samples * T <= moving) {
+        stops_relative ? filter::fastest_stop(last.dx - end.dr, last.ddx - end.ddr, relative, T) : filter::Stop{};
+    if (stops_relative && stop.samples * T <= moving) {
       passed = std::max(passed, last.x - end.r + stop.offset);
     } else if (std::isfinite(moving) && last.dx > 0) {
       const filter::StopLimits own{braking.dddx_max, -braking.dddx_min, braking.ddx_max, -braking.ddx_min};
-      passed = std::max(passed, last.x + filter::fastest_stop(last.dx, last.ddx, own, T).offset - desired_stop(desired));
+      passed = std::max(passed, last.x + filter::fastest_stop(last.dx, last.ddx, own, T).offset - desired_end.u);
     }
   }
   return passed;
 }
 
-double ProfileScalingSystem::desired_stop_time(const path::ParameterState& desired) {
+ProfileScalingSystem::DesiredStop ProfileScalingSystem::desired_stop(const path::ParameterState& desired) const {
   // The first t > 0 at which du + ddu t + dddu t^2 / 2 = 0, the root written without
   // cancellation; with dddu >= 0 that of the parabola, which comes first; none when ddu >= 0.
   const double du = std::max(desired.du, 0.0), ddu = desired.ddu, dddu = std::min(desired.dddu, 0.0);
-  if (ddu >= 0 && dddu == 0) return std::numeric_limits<double>::infinity();
-  return 2 * du / (-ddu + std::sqrt(ddu * ddu - 2 * dddu * du));
-}
-
-double ProfileScalingSystem::desired_stop(const path::ParameterState& desired) const {
-  const double t = desired_stop_time(desired);
-  if (!std::isfinite(t)) return path_->length();
-  const double du = std::max(desired.du, 0.0), ddu = desired.ddu, dddu = std::min(desired.dddu, 0.0);
-  return std::clamp(desired.u + t * (du + t * (ddu / 2 + t * dddu / 6)), desired.u, path_->length());
+  if (ddu >= 0 && dddu == 0) return {std::numeric_limits<double>::infinity(), path_->length()};
+  const double t = 2 * du / (-ddu + std::sqrt(ddu * ddu - 2 * dddu * du));
+  return {t, std::clamp(desired.u + t * (du + t * (ddu / 2 + t * dddu / 6)), desired.u, path_->length())};
 }
 
 BoundsEstimate ProfileScalingSystem::bounds_at(const filter::State& state, const JointLimits& limits,
@@ -601,14 +594,12 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     // a limit at once, away from it only once it has held: the lowest and highest held
     // disturbance over that time, this period's included.
     trusted_window_.push(held_disturbance_);
-    trusted_low_ = trusted_window_.low();
-    trusted_high_ = trusted_window_.high();
     // effective_, anticipated_ and the last period's differ in their torque limits only (plan()
     // made them equal; the narrowing moves nothing else, and writes them whole): the last
     // period's torque limits are swapped out, not the whole limits copied.
     effective_.torque_min.swap(last_effective_.torque_min);
     effective_.torque_max.swap(last_effective_.torque_max);
-    narrow_torque_limits(trusted_low_, trusted_high_, reserve_.torque, effective_);
+    narrow_torque_limits(trusted_window_.low(), trusted_window_.high(), reserve_.torque, effective_);
     if (!same_bits(effective_.torque_min, last_effective_.torque_min) ||
         !same_bits(effective_.torque_max, last_effective_.torque_max)) {
       ++effective_version_;
@@ -619,8 +610,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     anticipated_.torque_min.swap(last_anticipated_.torque_min);
     anticipated_.torque_max.swap(last_anticipated_.torque_max);
     anticipated_held_back_ = reserve_.torque + surprise_;
-    anticipated_low_ = trusted_low_.cwiseMin(next_disturbance_);
-    anticipated_high_ = trusted_high_.cwiseMax(next_disturbance_);
+    anticipated_low_ = trusted_window_.low().cwiseMin(next_disturbance_);
+    anticipated_high_ = trusted_window_.high().cwiseMax(next_disturbance_);
     narrow_torque_limits(anticipated_low_, anticipated_high_, anticipated_held_back_, anticipated_);
     // The profile assumed the disturbance of when it was made, for the rest of the path: made
     // again once it has stayed kReplanShare of a torque limit away from that for kTrustTime
@@ -631,7 +622,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     for (Eigen::Index i = 0; i < disturbance_.size() && input.t >= last_plan_time_ + kReplanInterval; ++i) {
       // (And by more than the feedback reserve: the low-passed noise alone does not re-make it.)
       const double scale = std::max(std::abs(in_force.torque_min[i]), std::abs(in_force.torque_max[i]));
-      const double moved = std::max(trusted_low_[i] - planned_disturbance_[i], planned_disturbance_[i] - trusted_high_[i]);
+      const double moved = std::max(trusted_window_.low()[i] - planned_disturbance_[i],
+                                    planned_disturbance_[i] - trusted_window_.high()[i]);
       if (moved > std::max(kReplanShare * scale, reserve_.torque[i])) {
         plan();
         last_plan_time_ = input.t;
@@ -732,7 +724,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     // u_d, u_d - u is concave in time, so u stays behind u_d if it stays behind that stop: the
     // candidate is rest there.
     const bool desired_stops = desired.ddr < 0 && desired.ddr <= toward_desired.ddx_min;
-    const filter::Reference toward_u_d = desired_stops ? filter::Reference{desired_stop(input.desired), 0.0, 0.0} : desired;
+    const filter::Reference toward_u_d = desired_stops ? filter::Reference{desired_stop(input.desired).u, 0.0, 0.0} : desired;
     const filter::Reference candidates[] = {toward_u_d, speed_reference(now, bounds), {path_->length(), 0.0, 0.0}};
     const filter::Bounds* candidate_bounds[] = {&toward_desired, &bounds, &toward_rest};
     double smallest = std::numeric_limits<double>::infinity();

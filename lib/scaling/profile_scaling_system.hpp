@@ -182,11 +182,12 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr double kFollowTimeMax = 0.03;  // [s]
   std::size_t follow_periods_max_ = 1;
   // The disturbance each torque limit is narrowed with: toward it the held one, away from it the
-  // least over the last kTrustTime [N m]; for the anticipation, with next_disturbance_ too.
-  Eigen::VectorXd trusted_low_, trusted_high_, anticipated_low_, anticipated_high_;
+  // least over the last kTrustTime [N m] (the low() and high() of held_disturbance_ over the last
+  // trust_periods_ periods); for the anticipation, with next_disturbance_ too.
   static constexpr double kTrustTime = 0.06;  // [s]
   std::size_t trust_periods_ = 1;
-  SlidingExtremes trusted_window_;  // held_disturbance_ over the last trust_periods_ periods
+  SlidingExtremes trusted_window_;
+  Eigen::VectorXd anticipated_low_, anticipated_high_;
   double target_speed_ = 0;    // of the speed reference [u/s]
   double target_ddu_now_ = 0;  // its acceleration along the path at the current u [u/s^2]
   double target_dddu_now_ = 0;  // and its jerk there [u/s^3]
@@ -213,10 +214,12 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr int kAnticipationSteps = 4;
   // Times a step on u_d that would pass it is aimed behind and made again (step 2).
   static constexpr int kAimSteps = 4;
-  // When and where u_d stops if it keeps decelerating (its cubic now, a positive jerk left out:
-  // short of it); infinity and u_f where it does not decelerate.
-  static double desired_stop_time(const path::ParameterState& desired);
-  double desired_stop(const path::ParameterState& desired) const;
+  // When [s, from now] and where [u] u_d stops if it keeps decelerating (its cubic now, a
+  // positive jerk left out: short of it); infinity and u_f where it does not decelerate.
+  struct DesiredStop {
+    double time, u;
+  };
+  DesiredStop desired_stop(const path::ParameterState& desired) const;
   // How far the filter `stepped` (one period on, following u_d `aim` behind within `bounds`)
   // runs past u_d (> 0) until it has landed (kAimHorizon to kAimHorizonMax periods), at most.
   double pass_of_desired(const filter::JerkFilter& stepped, const path::ParameterState& desired, double aim,

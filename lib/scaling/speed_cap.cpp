@@ -8,6 +8,8 @@ namespace tss::scaling {
 double speed_limit_quadratic(double c2, double c1, double budget, double ceiling) {
   // (Where even the positive terms at the ceiling stay within the budget, nothing binds.)
   if ((std::max(c2, 0.0) * ceiling + std::max(c1, 0.0)) * ceiling <= budget) return ceiling;
+  // (Without the linear term, the closed form the models without a separate damping were
+  // always given, bit for bit.)
   if (c1 == 0) return c2 > 0 ? std::min(ceiling, std::sqrt(budget / c2)) : ceiling;
   // The smaller positive root 2 budget / (c1 + sqrt(c1^2 + 4 c2 budget)), written without
   // cancellation; none where the discriminant is negative or the root is not positive.
@@ -28,7 +30,7 @@ double speed_limit_cubic(double alpha, double gamma, double beta, double budget,
   const auto dp = [&](double v) { return (3 * alpha * v + 2 * gamma) * v + beta; };
   // Stationary points of p in (0, ceiling), ascending.
   double ends[3] = {ceiling, ceiling, ceiling};
-  if (gamma == 0) {
+  if (gamma == 0) {  // (as before the quadratic term, bit for bit)
     if (alpha != 0 && -beta / alpha > 0) ends[0] = std::min(ceiling, std::sqrt(-beta / (3 * alpha)));
   } else if (alpha == 0) {
     if (-beta / gamma > 0) ends[0] = std::min(ceiling, -beta / (2 * gamma));

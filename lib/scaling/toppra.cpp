@@ -106,8 +106,8 @@ std::optional<std::pair<double, double>> feasible_interval(const Violation& viol
 std::vector<Row> pass_rows(const std::vector<Row>& raw, std::optional<double> x_ref) {
   std::vector<Row> out;
   out.reserve(raw.size());
+  const double t = x_ref ? std::sqrt(*x_ref) : 0.0;  // sqrt(x) <= t / 2 + x / (2 t)
   for (Row row : raw) {
-    const double t = x_ref ? std::sqrt(*x_ref) : 0.0;  // sqrt(x) <= t / 2 + x / (2 t)
     if (row.s > 0) {
       if (x_ref) {
         row.b += row.s / (2 * t);
