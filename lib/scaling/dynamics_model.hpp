@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 
 #include "path/path.hpp"
-#include "scaling/friction_feedback.hpp"
+#include "scaling/feedback_response.hpp"
 
 namespace tss::scaling {
 
@@ -66,8 +66,12 @@ class DynamicsModel {
   // null when they have none. By default the compensation.
   virtual const CoulombFriction* joint_friction() const { return coulomb_friction(); }
   // The gains of the feedback that supplies the joint friction where it is not compensated
-  // (friction_feedback.hpp), or null: then the commanded torque carries it as it is.
+  // (feedback_response.hpp), or null: then the commanded torque carries it as it is.
   virtual const FeedbackGains* friction_feedback() const { return nullptr; }
+  // The gains of the controller's feedback (feedback_response.hpp), or null. The plant holds the
+  // torque commanded at a sample over the period while the commanded acceleration changes within
+  // it; the feedback on that lag is a share of the commanded torque (docs/tss.md#the-plants-lag).
+  virtual const FeedbackGains* feedback_gains() const { return nullptr; }
 
   // M(q) and h at q' = 0, v and -v, what the table along the path needs at each node
   // (docs/tss.md#torque-along-the-path): the values mass_matrix and bias give, bit for bit. By

@@ -93,8 +93,12 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   disturbance_.setZero(n);
   held_friction_.setZero(n);
   if (const FeedbackGains* gains = dynamics.friction_feedback(); gains != nullptr && table_.friction() != nullptr) {
-    loop_friction_ = FrictionFeedback(*gains, sample_time, static_cast<int>(std::ceil(kFrictionHorizon / sample_time)));
+    loop_friction_ = FeedbackResponse(*gains, sample_time, static_cast<int>(std::ceil(kFrictionHorizon / sample_time)));
   }
+  held_lag_.setZero(n);
+  next_lag_.setZero(n);
+  lag_a_.setZero(n);
+  if (const FeedbackGains* gains = dynamics.feedback_gains()) lag_feedback_ = FeedbackResponse(*gains, sample_time, 0);
   held_disturbance_.setZero(n);
   surprise_.setZero(n);
   anticipated_held_back_ = reserve_.torque;
@@ -137,7 +141,7 @@ bool ProfileScalingSystem::inside_before_disturbance(const filter::State& now) {
   for (std::size_t k = 2; k <= back + 1; ++k) {
     const Eigen::VectorXd& then = disturbance_history_[(history_next_ + size - k) % size];
     narrow_torque_limits(then, then, reserve_.torque, lookback_);
-    if (inside(now, bounds_at(now, lookback_, kBoundsOnly, state_sample_, FrictionAt::now).bounds)) return true;
+    if (inside(now, bounds_at(now, lookback_, kBoundsOnly, state_sample_, FeedbackAt::now).bounds)) return true;
   }
   return false;
 }
@@ -285,7 +289,7 @@ void ProfileScalingSystem::sample_at(double u, PathSample& into) {
   into.u = u;
 }
 
-void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample& into, FrictionAt at) {
+void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample& into, FeedbackAt at) {
   sample_at(u, into);
   // The table's torque in the estimator's form (torque_model.hpp): tau = a u'' + b,
   // tau' = a u''' + b_rate, and the speed model anchored on this state.
@@ -300,13 +304,13 @@ void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample
   // at zero (bounds_now) anywhere between what it supplies now and then.
   t.spread.setZero();
   if (const CoulombFriction* friction = table_.friction()) {
-    if (at == FrictionAt::steady || !loop_friction_.active()) {
+    if (at == FeedbackAt::steady || !loop_friction_.active()) {
       friction->add_along_path(into.point, du, ddu, t.b, t.b_rate);
     } else {
       for (Eigen::Index i = 0; i < t.b.size(); ++i) {
         const double f = friction->at(i, into.point.df[i] * du);
-        const FrictionFeedback::Share share = at == FrictionAt::next ? loop_friction_.next(i, held_friction_[i], f)
-                                              : at == FrictionAt::now ? loop_friction_.now(i, f)
+        const FeedbackResponse::Share share = at == FeedbackAt::next ? loop_friction_.next(i, held_friction_[i], f)
+                                              : at == FeedbackAt::now ? loop_friction_.now(i, f)
                                                                       : loop_friction_.now(i, f, release_periods_);
         t.b[i] += 0.5 * (share.low + share.high);
         t.spread[i] = 0.5 * (share.high - share.low);
@@ -324,16 +328,30 @@ void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample
   t.r1 = p.dc;
   t.r1_ddu = p.da + 2 * p.b;
   t.r0 = t.b_rate - ((t.r3 * du + t.r2) * du + t.r1 + t.r1_ddu * ddu) * du;
+  // The feedback on the plant's lag at the next state, after the step the anticipation checks,
+  // taken as anywhere between none and all of it (docs/tss.md#the-plants-lag): so the next state
+  // lies inside its intervals with and without it. The intervals at a state, which the loop
+  // reports and the filter starts from, leave it out, a transient of the jerk: with the current
+  // state's share, a period old for the sample the step lands on, the bounds moved with the
+  // filter's own jerk (jerk sign changes per second on the random iiwa 7 splines, median 33.4
+  // without the lag, 39.7 with it there).
+  if (lag_feedback_.active() && at == FeedbackAt::next) {
+    for (Eigen::Index i = 0; i < t.b.size(); ++i) {
+      const double share = lag_feedback_.next(i, next_lag_[i], next_lag_[i]).torque;
+      t.b[i] += 0.5 * share;
+      t.spread[i] += 0.5 * std::abs(share);
+    }
+  }
 }
 
 BoundsEstimate ProfileScalingSystem::intervals_at(double u, double du, double ddu, const JointLimits& limits,
-                                                  BoundsEstimator::SpeedCap cap, PathSample& into, FrictionAt friction) {
-  torque_at(u, du, ddu, into, friction);
+                                                  BoundsEstimator::SpeedCap cap, PathSample& into, FeedbackAt feedback) {
+  torque_at(u, du, ddu, into, feedback);
   return estimator_.estimate(into.point, du, ddu, torque_, limits, cap);
 }
 
 double ProfileScalingSystem::speed_cap_at(double u, double du, const JointLimits& limits) {
-  torque_at(u, du, 0.0, elsewhere_sample_, FrictionAt::steady);
+  torque_at(u, du, 0.0, elsewhere_sample_, FeedbackAt::steady);
   return estimator_.speed_cap_at(elsewhere_sample_.point, torque_, limits);
 }
 
@@ -486,9 +504,9 @@ ProfileScalingSystem::DesiredStop ProfileScalingSystem::desired_stop(const path:
 }
 
 BoundsEstimate ProfileScalingSystem::bounds_at(const filter::State& state, const JointLimits& limits,
-                                               BoundsEstimator::SpeedCap cap, PathSample& into, FrictionAt friction) {
+                                               BoundsEstimator::SpeedCap cap, PathSample& into, FeedbackAt feedback) {
   BoundsEstimate estimate = intervals_at(std::clamp(state.x, 0.0, path_->length()), std::max(state.dx, 0.0),
-                                         state.ddx, limits, cap, into, friction);
+                                         state.ddx, limits, cap, into, feedback);
   estimate.bounds.dx_max = estimate.velocity_bound;  // the high-speed cap is in the profile
   return estimate;
 }
@@ -496,7 +514,7 @@ BoundsEstimate ProfileScalingSystem::bounds_at(const filter::State& state, const
 filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   const double u = std::clamp(now.x, 0.0, path_->length()), du = std::max(now.dx, 0.0), ddu = now.ddx;
   const BoundsEstimate estimate =
-      bounds_at(now, effective_, BoundsEstimator::SpeedCap::compute, state_sample_, FrictionAt::now);
+      bounds_at(now, effective_, BoundsEstimator::SpeedCap::compute, state_sample_, FeedbackAt::now);
   at_state_ = estimate.bounds;
   status_ = estimate.status;
   filter::Bounds bounds = estimate.bounds;
@@ -512,7 +530,7 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
     // (With the friction the feedback supplies over that time: it moved S+ faster than u'' came down.)
     release_periods_ = static_cast<int>(std::ceil(release / filter_.sample_time()));
     const BoundsEstimate later =
-        intervals_at(u_later, du_later, 0.0, effective_, kBoundsOnly, elsewhere_sample_, FrictionAt::release);
+        intervals_at(u_later, du_later, 0.0, effective_, kBoundsOnly, elsewhere_sample_, FeedbackAt::release);
     bounds.ddx_max = std::max(0.0, std::min(bounds.ddx_max, later.bounds.ddx_max));
   }
   // The target of the speed reference (next()): the speed the path allows from here. The node
@@ -573,6 +591,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
         model += loop_friction_.active() ? loop_friction_.now(i, held_friction_[i]).torque
                                          : friction->at(i, state_sample_.point.df[i] * last_du);
       }
+      // (And the feedback on the plant's lag, which the intervals count by its model.)
+      if (lag_feedback_.active()) model += lag_feedback_.now(i, held_lag_[i]).torque;
       disturbance_[i] += alpha * (input.previous_torque[i] - model - disturbance_[i]);
       // The limits move with it only where it leaves the play of +- the reserve: the noise's
       // feedback, which the reserve covers, then does not move the bounds the filter rides.
@@ -605,8 +625,9 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
       ++effective_version_;
     }
     // The friction the feedback supplies, a period on: the friction at the last state's joint
-    // velocities acted over it.
+    // velocities acted over it; and its answer to the lag of the step taken.
     if (loop_friction_.active()) loop_friction_.step(held_friction_);
+    if (lag_feedback_.active()) lag_feedback_.step(held_lag_);
     anticipated_.torque_min.swap(last_anticipated_.torque_min);
     anticipated_.torque_max.swap(last_anticipated_.torque_max);
     anticipated_held_back_ = reserve_.torque + surprise_;
@@ -633,6 +654,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   }
   last_state_ = now;
   filter::Bounds bounds = bounds_now(now);
+  lag_a_ = state_sample_.torque.a;  // (a copy: the samples swap their contents)
   if (loop_friction_.active()) {
     const CoulombFriction& friction = *table_.friction();
     for (Eigen::Index i = 0; i < held_friction_.size(); ++i) {
@@ -647,8 +669,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // measured since moved them past the state faster than the jerk bound lets the state follow
   // (a joint held by stiction, say). A declared recovery too, until the state is inside again.
   disturbed_ = !recovering_ && !inside(now, at_state_) &&
-               (disturbed_ || inside(now, bounds_at(now, last_anticipated_, kBoundsOnly, state_sample_, FrictionAt::now).bounds) ||
-                inside(now, bounds_at(now, planned_, kBoundsOnly, state_sample_, FrictionAt::now).bounds) ||
+               (disturbed_ || inside(now, bounds_at(now, last_anticipated_, kBoundsOnly, state_sample_, FeedbackAt::now).bounds) ||
+                inside(now, bounds_at(now, planned_, kBoundsOnly, state_sample_, FeedbackAt::now).bounds) ||
                 inside_before_disturbance(now));
 
   // Toward u_d, kBrakeEndShare of S- as it will be where a brake onto u_d ends: S- tightens as the
@@ -756,7 +778,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     }
     if (recovering_ || attempt == kAnticipationSteps) break;
     const filter::State& then = chosen_filter.state();
-    const filter::Bounds there = bounds_at(then, anticipated_, kBoundsOnly, next_state_sample_, FrictionAt::next).bounds;
+    next_lag_ = lag_a_ * (0.5 * (then.ddx - now.ddx));
+    const filter::Bounds there = bounds_at(then, anticipated_, kBoundsOnly, next_state_sample_, FeedbackAt::next).bounds;
     if (inside(then, there)) break;
     // Each narrowing aims at the landing whose own intervals hold it (a fixed point: the bound
     // there moves with where the state lands), solved by secants through the attempts so far.
@@ -790,6 +813,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     sample = {now, -now.ddx / T};
   }
   aimed_behind_ = aimed_behind;
+  held_lag_ = lag_a_ * (0.5 * (chosen_filter.state().ddx - sample.state.ddx));  // the step taken
   filter_ = chosen_filter;
   bounds = chosen_bounds;
   unsigned flags = static_cast<unsigned>(status);

@@ -11,7 +11,8 @@
 // largest speed from which a jerk-limited brake stays under the profile.
 // Every control period, at the filter's current (u, u', u''):
 //   1. the joint limits in force, less the feedback reserve and the measured disturbance on the
-//      torque (the IDC's feedback is not modelled: it takes its share of the limit; the
+//      torque (the IDC's feedback on the noise is not modelled: it takes its share of the limit;
+//      its answers to the joints' friction and to the plant's lag are, feedback_response.hpp; the
 //      disturbance moves them only beyond a play of +- the reserve, so the noise does not), become the
 //      intervals R, S, U of u', u'', u''' at that state (bounds_estimator.hpp, torque from the
 //      table); R+ is the joint velocity limit, S+ is also taken where a positive u'' would be back
@@ -20,8 +21,8 @@
 //      target speed placed so that the filter's fastest change of speed lands on it) and rest at
 //      u_f; the one asking for the smallest jerk is taken;
 //   3. anticipation: if the state that step leads to lies outside the intervals of that state
-//      (with the disturbance as it will be then), R+ and S are narrowed to them and step 2 is
-//      made again (docs/tss.md#anticipation).
+//      (with the disturbance as it will be then, and the feedback on that step's lag), R+ and S
+//      are narrowed to them and step 2 is made again (docs/tss.md#anticipation).
 // u = u_d whenever u_d is feasible; otherwise u follows the target speed, and delays are
 // recovered as fast as the bounds allow (thesis §2.1). R- = 0: u never goes back. The bounds
 // reported with a sample are the intervals at its own state, which (2.11) is about.
@@ -43,7 +44,7 @@
 #include "path/path.hpp"
 #include "scaling/bounds_estimator.hpp"
 #include "scaling/dynamics_model.hpp"
-#include "scaling/friction_feedback.hpp"
+#include "scaling/feedback_response.hpp"
 #include "scaling/joint_limits.hpp"
 #include "scaling/limit_schedule.hpp"
 #include "scaling/path_dynamics.hpp"
@@ -101,18 +102,19 @@ class ProfileScalingSystem final : public path::ParameterSource {
   };
   // Makes `into` hold the evaluations at u: swapped in from the sample that holds them, or made.
   void sample_at(double u, PathSample& into);
-  // Which joint friction a torque carries: as it is at the joint velocity (steady: along the path
-  // ahead), or as the feedback supplies it (loop_friction_) at the current state, the next one,
-  // or anywhere within the next release_periods_ (where u'' > 0 would be back at zero).
-  enum class FrictionAt { steady, now, next, release };
+  // What the feedback adds to a torque: along the path ahead (steady), the joint friction as it
+  // is at the joint velocity and no lag; or the friction as the feedback supplies it
+  // (loop_friction_) at the current state, the next one (with the plant's lag, lag_feedback_), or
+  // anywhere within the next release_periods_ (where u'' > 0 would be back at zero).
+  enum class FeedbackAt { steady, now, next, release };
   // The table's torque at a state in the estimator's form, into torque_, with `into` made to
   // hold u (sample_at).
-  void torque_at(double u, double du, double ddu, PathSample& into, FrictionAt friction);
+  void torque_at(double u, double du, double ddu, PathSample& into, FeedbackAt feedback);
   // Step 1 at a state: the estimator's intervals with the torque of the table, for the given
   // limits; with kBoundsOnly, R+ is the velocity bound (the high-speed cap is not computed).
   BoundsEstimate intervals_at(double u, double du, double ddu, const JointLimits& limits,
                               BoundsEstimator::SpeedCap cap, PathSample& into,
-                              FrictionAt friction = FrictionAt::steady);
+                              FeedbackAt feedback = FeedbackAt::steady);
   static constexpr BoundsEstimator::SpeedCap kBoundsOnly = BoundsEstimator::SpeedCap::skip;
   // The profile's ceiling at u [u/s]: the speed that the estimator's high-speed cap anchored at
   // that speed admits. The cap models the damping and the joint friction as they are at the speed
@@ -127,7 +129,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // The intervals of u', u'', u''' at a state, which (2.11) asks it to lie in: intervals_at with
   // R+ the velocity bound (the high-speed cap is in the profile).
   BoundsEstimate bounds_at(const filter::State& state, const JointLimits& limits, BoundsEstimator::SpeedCap cap,
-                           PathSample& into, FrictionAt friction);
+                           PathSample& into, FeedbackAt feedback);
   // Step 1 at the filter's current state: bounds_at (kept in at_state_), with S+ also where u''
   // would be back at zero; and the target speed there.
   filter::Bounds bounds_now(const filter::State& now);
@@ -167,8 +169,14 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // The joint friction as the commanded torque carries it where the feedback supplies it
   // (inactive where the controller compensates it or the joints have none), and the friction at
   // the current state's joint velocities, held over the coming period [N m].
-  FrictionFeedback loop_friction_;
+  FeedbackResponse loop_friction_;
   Eigen::VectorXd held_friction_;
+  // The feedback on the plant's lag (docs/tss.md#the-plants-lag): the plant holds a sample's
+  // torque over the period while u'' moves on, so the feedback answers a force a Delta u'' / 2
+  // over it (a at the period's start, lag_a_) [N m]: held_lag_ over the coming period, next_lag_
+  // over the step the anticipation checks.
+  FeedbackResponse lag_feedback_;
+  Eigen::VectorXd held_lag_, next_lag_, lag_a_;
   static constexpr double kFrictionHorizon = 0.05;  // the longest release looked through [s]
   int release_periods_ = 0;
   BoundsStatus status_ = BoundsStatus::ok;  // of the last period, reported in next()

@@ -29,6 +29,7 @@ class ControllerDynamics final : public scaling::DynamicsModel {
   const scaling::CoulombFriction* joint_friction() const override {
     return joint_friction_.torque.isZero() ? nullptr : &joint_friction_;
   }
+  const scaling::FeedbackGains* feedback_gains() const override { return &gains_; }
   const scaling::FeedbackGains* friction_feedback() const override {
     return joint_friction_.torque.isZero() || !friction_.torque.isZero() ? nullptr : &gains_;
   }

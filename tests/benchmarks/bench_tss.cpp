@@ -43,9 +43,9 @@ void tss_period(benchmark::State& state, const char* scenario_name, tss::scaling
   const tss::scaling::CoulombFriction* friction = model.joint_friction();
   const tss::scaling::FeedbackGains* gains = model.friction_feedback();
   const auto supplied_from_rest = [&] {
-    return gains != nullptr ? tss::scaling::FrictionFeedback(*gains, T, 0) : tss::scaling::FrictionFeedback();
+    return gains != nullptr ? tss::scaling::FeedbackResponse(*gains, T, 0) : tss::scaling::FeedbackResponse();
   };
-  tss::scaling::FrictionFeedback supplied = supplied_from_rest();
+  tss::scaling::FeedbackResponse supplied = supplied_from_rest();
   Eigen::VectorXd torque(s.dof()), held(s.dof());
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(s.dof());
   tss::path::JointReference commanded(s.dof());

@@ -6,7 +6,7 @@ add_executable(tss_scaling_tests
   bounds_estimator_test.cpp
   path_dynamics_test.cpp
   profile_disturbance_test.cpp
-  friction_feedback_test.cpp)
+  feedback_response_test.cpp)
 target_link_libraries(tss_scaling_tests PRIVATE tss_scaling GTest::gtest_main)
 gtest_discover_tests(tss_scaling_tests)
 

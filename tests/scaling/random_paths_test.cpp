@@ -6,7 +6,7 @@
 // short of u_f explained by a holding-torque note on its path, and kinematic limits
 // within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured), no sample outside the
 // reported bounds (2.11) that the TSS did not declare (the TSS issue's target). Asserted as
-// measured: u ahead of u_d by at most 0.002 (0.0015 planar2, 1.7e-9 PUMA 560, 4.1e-11 iiwa 7; the
+// measured: u ahead of u_d by at most 0.001 (8.8e-4 planar2, 1.7e-9 PUMA 560, 4.1e-11 iiwa 7; the
 // target is 1e-9 of u_f). Torque excess and
 // the jerk's sign changes are printed.
 
@@ -172,7 +172,7 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
               GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.lead_where.c_str(), w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.moving, w.unheld, w.creep,
               median(w.torques), w.torque, median(w.flips), *std::max_element(w.flips.begin(), w.flips.end()));
   EXPECT_LE(w.kinematic, 1e-6) << w.kinematic_where;
-  EXPECT_LE(w.lead, 0.002) << w.lead_where;
+  EXPECT_LE(w.lead, 0.001) << w.lead_where;
   EXPECT_EQ(w.backward, 0);
   EXPECT_EQ(w.invalid, 0);
   EXPECT_EQ(w.creep, 0) << w.creeping;

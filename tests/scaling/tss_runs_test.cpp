@@ -204,11 +204,12 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
 // The TSS issue asks the torque and torque rate to hold within 1e-3 of their limits with the
 // exact model and no sensor noise. Every scaled scenario of the directory (harder pairs and the
 // third arm included), the sensor's noise and quantisation set to 0 (the Kalman filter kept as
-// the scenario tunes it), the controller's model the plant's (mass_scale 1), the profile method. Not met yet: the IDC's feedback answers each
-// fast change of u'' a period late (the plant lags the command), which the reserve, measured on
-// the noise, does not cover; 7.7e-3 measured on iiwa7-torque4x (docs/tss.md#what-holds-and-what-does-not).
-// Asserted as measured, so that it does not grow.
-constexpr double kNoiseFreeTorqueTolerance = 0.009;
+// the scenario tunes it), the controller's model the plant's (mass_scale 1), the profile method.
+// The IDC's feedback on the plant's lag behind each fast change of u'' is modelled
+// (docs/tss.md#the-plants-lag; 7.7e-3 on iiwa7-torque4x before). Not met yet: 1.19e-3 measured on
+// puma560-torque2x, joint 1 where it reverses and stiction holds it
+// (docs/tss.md#what-holds-and-what-does-not). Asserted as measured, so that it does not grow.
+constexpr double kNoiseFreeTorqueTolerance = 0.0015;
 
 TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
   const std::filesystem::path dir = TSS_SOURCE_DIR "/scenarios/manipulator";

@@ -1,4 +1,4 @@
-#include "scaling/friction_feedback.hpp"
+#include "scaling/feedback_response.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,16 +28,16 @@ Eigen::Matrix3d exponential(const Eigen::Matrix3d& E) {
 
 }  // namespace
 
-FrictionFeedback::FrictionFeedback(const FeedbackGains& gains, double sample_time, int horizon_periods) {
-  if (gains.kp.size() != gains.kd.size()) throw std::invalid_argument("FrictionFeedback: kp and kd differ in size");
-  if (!(sample_time > 0)) throw std::invalid_argument("FrictionFeedback: sample_time must be positive");
-  if (horizon_periods < 0) throw std::invalid_argument("FrictionFeedback: horizon_periods must be >= 0");
+FeedbackResponse::FeedbackResponse(const FeedbackGains& gains, double sample_time, int horizon_periods) {
+  if (gains.kp.size() != gains.kd.size()) throw std::invalid_argument("FeedbackResponse: kp and kd differ in size");
+  if (!(sample_time > 0)) throw std::invalid_argument("FeedbackResponse: sample_time must be positive");
+  if (horizon_periods < 0) throw std::invalid_argument("FeedbackResponse: horizon_periods must be >= 0");
   joints_.resize(static_cast<std::size_t>(gains.kp.size()));
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     Joint& j = joints_[i];
     j.kp = gains.kp[static_cast<Eigen::Index>(i)];
     j.kd = gains.kd[static_cast<Eigen::Index>(i)];
-    if (!(j.kp >= 0) || !(j.kd >= 0)) throw std::invalid_argument("FrictionFeedback: gains must be >= 0");
+    if (!(j.kp >= 0) || !(j.kd >= 0)) throw std::invalid_argument("FeedbackResponse: gains must be >= 0");
     // [[A, B], [0, 0]] T with A = [[0, 1], [-K_P, -K_D]], B = [0, 1]: its exponential holds
     // phi = exp(A T) and gamma = int_0^T exp(A s) ds B.
     Eigen::Matrix3d E = Eigen::Matrix3d::Zero();
@@ -60,37 +60,37 @@ FrictionFeedback::FrictionFeedback(const FeedbackGains& gains, double sample_tim
   }
 }
 
-FrictionFeedback::Share FrictionFeedback::output(const Joint& j, double p, double dp, double friction, int periods) {
+FeedbackResponse::Share FeedbackResponse::output(const Joint& j, double p, double dp, double force, int periods) {
   // y = K_P p + K_D p', y' = K_P p' + K_D p'' with p'' = F - K_D p' - K_P p.
-  Share share{j.kp * p + j.kd * dp, j.kp * dp + j.kd * (friction - j.kd * dp - j.kp * p), 0, 0};
+  Share share{j.kp * p + j.kd * dp, j.kp * dp + j.kd * (force - j.kd * dp - j.kp * p), 0, 0};
   share.low = share.high = share.torque;
   const std::size_t ahead = std::min(static_cast<std::size_t>(std::max(periods, 0)), j.ahead.size());
   for (std::size_t k = 0; k < ahead; ++k) {
     const std::array<double, 3>& c = j.ahead[k];
-    const double y = c[0] * p + c[1] * dp + c[2] * friction;
+    const double y = c[0] * p + c[1] * dp + c[2] * force;
     share.low = std::min(share.low, y);
     share.high = std::max(share.high, y);
   }
   return share;
 }
 
-FrictionFeedback::Share FrictionFeedback::now(Eigen::Index i, double friction, int periods) const {
+FeedbackResponse::Share FeedbackResponse::now(Eigen::Index i, double force, int periods) const {
   const Joint& j = joints_[static_cast<std::size_t>(i)];
-  return output(j, j.p, j.dp, friction, periods);
+  return output(j, j.p, j.dp, force, periods);
 }
 
-std::pair<double, double> FrictionFeedback::advanced(const Joint& j, double held) {
+std::pair<double, double> FeedbackResponse::advanced(const Joint& j, double held) {
   return {j.phi[0][0] * j.p + j.phi[0][1] * j.dp + j.gamma[0] * held,
           j.phi[1][0] * j.p + j.phi[1][1] * j.dp + j.gamma[1] * held};
 }
 
-FrictionFeedback::Share FrictionFeedback::next(Eigen::Index i, double held, double friction) const {
+FeedbackResponse::Share FeedbackResponse::next(Eigen::Index i, double held, double force) const {
   const Joint& j = joints_[static_cast<std::size_t>(i)];
   const auto [p, dp] = advanced(j, held);
-  return output(j, p, dp, friction, 0);
+  return output(j, p, dp, force, 0);
 }
 
-void FrictionFeedback::step(const Eigen::VectorXd& held) {
+void FeedbackResponse::step(const Eigen::VectorXd& held) {
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     Joint& j = joints_[i];
     std::tie(j.p, j.dp) = advanced(j, held[static_cast<Eigen::Index>(i)]);
