@@ -1,7 +1,7 @@
 // The profile TSS on paths it was not tuned for (docs/tss.md#random-paths): on each of the three
-// arms, seeded splines through four random waypoints in the middle half of every joint's range,
-// with a quintic time law of random travel time (0.4-2 s, mostly too fast for the arm's torque
-// limits). Every sample of every run is checked: every interval reported valid, u never going
+// arms with the limits of its torque pair, and on two with those of a harder pair, seeded splines
+// through four random waypoints in the middle half of every joint's range, with a quintic time law
+// of random travel time (0.4-2 s, mostly too fast for the arm's torque limits). Every sample of every run is checked: every interval reported valid, u never going
 // back, landing exactly on u_f when the run reaches it with 0.5 s to spare, every run at rest
 // short of u_f explained by a holding-torque note on its path, and kinematic limits
 // within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured), no sample outside the
@@ -133,11 +133,18 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
+// The scenario whose arm and limits a parameter stands for: an arm's name alone, its torque pair;
+// otherwise the pair named (planar2-torque2x, iiwa7-torque4x: a jerk bound that is the TSS's own
+// max_jerk near u_f, where the final stop of docs/tss.md#online applies).
+std::string limits_stem(const std::string& param) {
+  return param.find('-') == std::string::npos ? param + "-torque" : param;
+}
+
 class RandomPaths : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
   const std::filesystem::path file =
-      std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (GetParam() + "-torque-scaled.yaml");
+      std::filesystem::path(TSS_SOURCE_DIR "/scenarios/manipulator") / (limits_stem(GetParam()) + "-scaled.yaml");
   const scenario::ManipulatorScenario base = scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
   const mjModel& model = *base.model;
   const Eigen::Index n = base.dof();
@@ -180,7 +187,8 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
   EXPECT_EQ(w.undeclared, 0) << w.undeclared_where;
 }
 
-INSTANTIATE_TEST_SUITE_P(ThreeArms, RandomPaths, ::testing::Values("planar2", "puma560", "iiwa7"));
+INSTANTIATE_TEST_SUITE_P(ThreeArms, RandomPaths,
+                         ::testing::Values("planar2", "puma560", "iiwa7", "planar2-torque2x", "iiwa7-torque4x"));
 
 }  // namespace
 }  // namespace tss::scaling
