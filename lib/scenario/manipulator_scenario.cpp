@@ -266,9 +266,7 @@ DisturbanceSettings read_disturbance(const YamlMap& spec, long n) {
   if (spec.has("noise")) {
     const YamlMap noise = spec.map("noise");
     TorqueNoise settings;
-    const long seed = noise.integer("seed");
-    if (seed < 0) noise.fail("seed", "expected a whole number >= 0");
-    settings.seed = static_cast<std::uint64_t>(seed);
+    settings.seed = noise.seed("seed");
     settings.std = joint_values(noise, "std", n);
     require_non_negative(noise, "std", settings.std);
     settings.bandwidth = noise.number("bandwidth");
@@ -306,9 +304,7 @@ ManipulatorScenario read_manipulator_scenario(const YamlMap& root, const std::fi
   s.sensor.quantisation =
       sensor.has("quantisation") ? joint_values(sensor, "quantisation", n) : std::vector<double>(n, 0.0);
   require_non_negative(sensor, "quantisation", s.sensor.quantisation);
-  const long seed = sensor.integer("seed");
-  if (seed < 0) sensor.fail("seed", "expected a whole number >= 0");
-  s.sensor.seed = static_cast<std::uint64_t>(seed);
+  s.sensor.seed = sensor.seed("seed");
   const auto probability = [&](const char* key) {
     const double p = sensor.number_or(key, 0);
     if (p < 0 || p > 1) sensor.fail(key, "expected a probability in [0, 1]");

@@ -1,5 +1,6 @@
 #include "scenario/yaml_map.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -94,6 +95,18 @@ long YamlMap::integer(const std::string& key) const {
   long number = 0;
   if (!value.IsScalar() || !YAML::convert<long>::decode(value, number)) {
     fail(key, "expected a whole number, found " + describe(value));
+  }
+  return number;
+}
+
+std::uint64_t YamlMap::seed(const std::string& key) const {
+  const YAML::Node value = required(key);
+  std::uint64_t number = 0;
+  const std::string& text = value.IsScalar() ? value.Scalar() : std::string();
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, number);
+  if (!value.IsScalar() || text.empty() || error != std::errc() || stop != end) {
+    fail(key, "expected a whole number in [0, 18446744073709551615], found " + describe(value));
   }
   return number;
 }

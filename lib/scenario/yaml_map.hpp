@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <set>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,8 @@ class YamlMap {
   double number_or(const std::string& key, double fallback) const;
   long integer(const std::string& key) const;
   long integer_or(const std::string& key, long fallback) const;
+  // A random generator's seed: a whole number in [0, 2^64 - 1] (the range of the generators).
+  std::uint64_t seed(const std::string& key) const;
   std::string text(const std::string& key) const;
   std::string text_or(const std::string& key, const std::string& fallback) const;
   bool boolean_or(const std::string& key, bool fallback) const;

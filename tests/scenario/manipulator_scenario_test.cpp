@@ -97,6 +97,17 @@ TEST(ManipulatorScenario, UnknownKey) {
   expect_error("unknown", text, "sensor.sede", 11, "unknown key");
 }
 
+// Seeds span the generators' range (the random-path tests draw them from a 64-bit engine), and
+// nothing beyond it.
+TEST(ManipulatorScenario, SeedsSpanTheGeneratorsRange) {
+  const auto s = load_scenario("seed-max", replace(planar2_yaml(), "  seed: 7\n", "  seed: 18446744073709551615\n"));
+  EXPECT_EQ(s.sensor.seed, 18446744073709551615ull);
+  for (const char* bad : {"-1", "18446744073709551616", "7.5", "seven", "0x10"}) {
+    expect_error("seed-bad", replace(planar2_yaml(), "  seed: 7\n", std::string("  seed: ") + bad + "\n"),
+                 "sensor.seed", 10, "whole number in [0, 18446744073709551615]");
+  }
+}
+
 TEST(ManipulatorScenario, WrongType) {
   const std::string text = replace(planar2_yaml(), "physics_substeps: 4", "physics_substeps: four");
   expect_error("type", text, "physics_substeps", 6, "whole number");
