@@ -654,9 +654,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   }
   last_state_ = now;
   // (The intervals at the last state were the estimator's fallback where none was feasible.)
-  constexpr unsigned kInfeasible = static_cast<unsigned>(BoundsStatus::acceleration_infeasible) |
-                                   static_cast<unsigned>(BoundsStatus::jerk_infeasible);
-  const bool was_infeasible = (static_cast<unsigned>(status_) & kInfeasible) != 0;
+  constexpr BoundsStatus kInfeasible = BoundsStatus::acceleration_infeasible | BoundsStatus::jerk_infeasible;
+  const bool was_infeasible = has(status_, kInfeasible);
   filter::Bounds bounds = bounds_now(now);
   lag_a_ = state_sample_.torque.a;  // (a copy: the samples swap their contents)
   if (loop_friction_.active()) {
@@ -670,7 +669,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // feasible again: the state followed the fallback (S- = -braking_deceleration, say), and the
   // interval it left may lie beyond what the jerk bound reaches in a period (a random iiwa 7
   // spline with the iiwa7-torque4x limits: S- from -6 to -0.01 u/s^2 at u'' = -6).
-  const bool feasible_again = was_infeasible && (static_cast<unsigned>(status) & kInfeasible) == 0;
+  const bool feasible_again = was_infeasible && !has(status, kInfeasible);
   recovering_ = (recovering_ || feasible_again) && !inside(now, at_state_);
   // Outside its intervals, but inside them with the disturbance the last period's anticipation
   // assumed, the one the profile was made with, or one measured within the time u'' and u' need
