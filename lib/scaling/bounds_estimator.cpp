@@ -32,6 +32,22 @@ struct Condition {
 
 bool positive_finite(double x) { return x > 0 && std::isfinite(x); }
 
+// make(s, w) with the box [-s, 0] x [-w, w] scaled down until it takes at most
+// BoundsEstimator::kReserveShare of the budget at rest, make(0, 0)'s. The budget is affine in the
+// box's scale (each condition's reserve term is |coefficient| s or |coefficient| w), so the scale
+// is found in closed form.
+template <class Make>
+Condition within_reserve_share(const Make& make, double s, double w) {
+  const Condition hold = make(0.0, 0.0);
+  if (hold.budget < 0) return hold;
+  const Condition full = make(s, w);
+  const double taken = hold.budget - full.budget;
+  constexpr double share = BoundsEstimator::kReserveShare;
+  if (taken <= share * hold.budget) return full;
+  const double scale = share * hold.budget / taken;
+  return make(scale * s, scale * w);
+}
+
 }  // namespace
 
 BoundsEstimator::BoundsEstimator(Eigen::Index dof, const BoundsOptions& options) : dof_(dof), options_(options) {
@@ -51,16 +67,14 @@ double BoundsEstimator::speed_cap(const PathPoint& p, const TorqueAlongPath& t, 
                                   double ceiling) const {
   const double s_reserve = options_.braking_deceleration, w_reserve = options_.jerk_reserve;
   double cap = ceiling;
-  // make(s, w) gives the condition with braking box [-s, 0] x [-w, w]; retried without the
-  // reserve if it fails at rest, ignored if it fails at rest even so.
+  // make(s, w) gives the condition with braking box [-s, 0] x [-w, w], shrunk to its share of the
+  // budget at rest; ignored if it fails at rest even without the box.
   const auto quadratic = [&](auto make) {
-    Condition k = make(s_reserve, w_reserve);
-    if (k.budget < 0) k = make(0.0, 0.0);
+    const Condition k = within_reserve_share(make, s_reserve, w_reserve);
     if (k.budget >= 0) cap = std::min(cap, speed_limit_quadratic(k.c, k.beta, k.budget, cap));
   };
   const auto cubic = [&](auto make) {
-    Condition k = make(s_reserve, w_reserve);
-    if (k.budget < 0) k = make(0.0, 0.0);
+    const Condition k = within_reserve_share(make, s_reserve, w_reserve);
     if (k.budget >= 0) cap = std::min(cap, speed_limit_cubic(k.c, k.gamma, k.beta, k.budget, cap));
   };
   for (Eigen::Index i = 0; i < dof_; ++i) {

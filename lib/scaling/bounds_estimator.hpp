@@ -34,9 +34,11 @@
 //                     -f''' v^3 + max(0, 3 f'' s) v <= -q'''- - |f'| w
 //       torque rate   r3 v^3 + r2 v^2 + (r1 + max(0, -r1_ddu s)) v <= tau'+ - r0 - |a| w,
 //                     -r3 v^3 - r2 v^2 - (r1 - max(0, r1_ddu s)) v <= r0 - |a| w - tau'-
-//     The quadratic ones are solved in closed form, the cubic ones by speed_cap.hpp. A
-//     condition that fails at rest with the reserve is retried without it (s = w = 0); one that
-//     fails at rest even so is not a speed problem and gives no cap; (b) handles it.
+//     The quadratic ones are solved in closed form, the cubic ones by speed_cap.hpp. Where the
+//     box takes more than kReserveShare of a condition's budget at rest (its right side with
+//     s = w = 0), s and w are scaled down for that condition until it takes that share. A
+//     condition that fails at rest even without the box is not a speed problem and gives no
+//     cap; (b) handles it.
 // (b) Least violation. If, at the current state, the u'' interval is empty, does not contain
 //     0, or has S- = 0 (no braking), or a constraint with zero coefficient is violated
 //     already, status gets acceleration_infeasible and the filter gets, from [l, h] = the
@@ -99,6 +101,16 @@ class BoundsEstimator {
   // Throws std::invalid_argument unless dof > 0 and every option is positive and finite,
   // braking_deceleration <= max_acceleration and jerk_reserve <= max_jerk.
   BoundsEstimator(Eigen::Index dof, const BoundsOptions& options);
+
+  // The most of a cap condition's budget at rest that the braking box may take (a). The rest is
+  // left to the speed's own terms. (A box that took all of it was dropped before, and one that
+  // took nearly all of it kept: where a joint's torque headroom fell through the reserve along
+  // the path, the cap jumped between a crawl and none. On a random planar2 spline the cap was
+  // 0.039 u/s where the box left 0.010 N m of 1.916 against the damping's 0.256 v; TOPP-RA passed
+  // at 2.7 u/s and the run crawled, at u = 0.63 of 5.54 after 6 s.) 0.5 and 0.6 added jerk sign
+  // changes on iiwa7-cyclic (19.9 -> 25.2 and 22.4 per second), 0.8 a torque excess of 1.2 % on a
+  // random planar2 spline (docs/tss.md#speed-profile).
+  static constexpr double kReserveShare = 0.7;
 
   // Whether estimate() computes the high-speed cap (a); skipped, speed_cap = velocity_bound and
   // R+ is the velocity bound (for callers that read only S and U).

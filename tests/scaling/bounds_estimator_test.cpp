@@ -221,7 +221,10 @@ TEST_P(RandomStates, CapKeepsTheBrakingBoxAdmissible) {
     const ControllerState st = tracking(p, du, ddu);
     const TorqueAlongPath t = torque_of(p, du, ddu, st, *model);
     const double s = options.braking_deceleration, w = options.jerk_reserve;
-    if (box_excess(p, t, lim, 0, s, w) > 0) continue;  // the reserve is not available at rest
+    // The box within its share of every condition's budget at rest, so not scaled down (the
+    // budget is affine in the box's scale: a box 1 / share times as large fits at rest).
+    constexpr double share = BoundsEstimator::kReserveShare;
+    if (box_excess(p, t, lim, 0, s / share, w / share) > 0) continue;
     const BoundsEstimate e = estimator.estimate(p, du, ddu, t, lim);
     for (int j = 0; j <= 100; ++j) {
       ASSERT_LE(box_excess(p, t, lim, e.bounds.dx_max * j / 100, s, w), 1e-10) << j;
@@ -235,6 +238,50 @@ TEST_P(RandomStates, CapKeepsTheBrakingBoxAdmissible) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Dof, RandomStates, ::testing::Values(2, 6));
+
+// (a) Where the braking box would take more than its share of a condition's budget at rest, it is
+// scaled down to that share: by hand, one joint along q = u with the torque a u'' + b2 v^2 + b1 v + b0
+// of the speed model and no other binding limit.
+TEST(BoundsEstimator, BrakingBoxTakesAtMostItsShareOfTheBudget) {
+  BoundsOptions options = default_options();
+  options.max_speed = 20;
+  options.braking_deceleration = 8;
+  const BoundsEstimator estimator(1, options);
+  PathPoint p(1);
+  p.df << 1;
+  TorqueAlongPath t;
+  t.resize(1);
+  t.a << -0.2382;  // braking (u'' < 0) raises the torque by 0.2382 s N m
+  t.b1 << 0.2564;
+  JointLimits lim;
+  lim.velocity_min = Eigen::VectorXd::Constant(1, -40);
+  lim.velocity_max = Eigen::VectorXd::Constant(1, 40);
+  lim.acceleration_min = Eigen::VectorXd::Constant(1, -1e4);
+  lim.acceleration_max = Eigen::VectorXd::Constant(1, 1e4);
+  lim.jerk_min = Eigen::VectorXd::Constant(1, -1e6);
+  lim.jerk_max = Eigen::VectorXd::Constant(1, 1e6);
+  lim.torque_min = Eigen::VectorXd::Constant(1, -100);  // (the lower side never binds)
+  lim.torque_max = Eigen::VectorXd::Constant(1, 6);
+  lim.torque_rate_min = Eigen::VectorXd::Constant(1, -1e6);
+  lim.torque_rate_max = Eigen::VectorXd::Constant(1, 1e6);
+  const double taken = 0.2382 * options.braking_deceleration;  // the box's share of the upper torque budget
+  // Joint 2 of a random planar2 spline where the cap crawled (the centrifugal term helps): a
+  // budget at rest of 1.916 N m, of which the box took 1.906. The box's share leaves 0.575, above
+  // the 0.173 that -0.0952 v^2 + 0.2564 v reaches at most: no cap (it was 0.039 u/s).
+  t.b2 << -0.0952;
+  t.b0 << 6 - 1.916;
+  EXPECT_EQ(estimator.speed_cap_at(p, t, lim), 20);
+  // Rising (b2 > 0): the cap is the root of b2 v^2 + b1 v = budget, with the budget at rest B less
+  // the box, or less the box's share of B where the box takes more; so it moves continuously with B.
+  t.b2 << 0.1;
+  for (int k = 1; k <= 400; ++k) {
+    const double budget = 0.01 * k;  // at rest
+    t.b0 << 6 - budget;
+    const double left = budget - std::min(taken, BoundsEstimator::kReserveShare * budget);
+    const double expected = 2 * left / (0.2564 + std::sqrt(0.2564 * 0.2564 + 4 * 0.1 * left));
+    EXPECT_NEAR(estimator.speed_cap_at(p, t, lim), std::min(20.0, expected), 1e-12) << budget;
+  }
+}
 
 // (ii) Asymmetric limits, each bound set by a different limit, by hand.
 TEST(BoundsEstimator, AsymmetricLimitsByHand) {

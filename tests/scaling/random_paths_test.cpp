@@ -3,7 +3,9 @@
 // through four random waypoints in the middle half of every joint's range, with a quintic time law
 // of random travel time (0.4-2 s, mostly too fast for the arm's torque limits). Every sample of every run is checked: every interval reported valid, u never going
 // back, landing exactly on u_f when the run reaches it with 0.5 s to spare, every run at rest
-// short of u_f explained by a holding-torque note on its path, and kinematic limits
+// short of u_f explained by a holding-torque note on its path, every run still moving at its end
+// on a path held everywhere slower than nothing: the fastest uniform slow-down of its time law
+// (simulation/uniform_slowdown.hpp) must not have finished within the run either, and kinematic limits
 // within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured), no sample outside the
 // reported bounds (2.11) that the TSS did not declare (the TSS issue's target). Asserted as
 // measured: u ahead of u_d by at most 0.001 (8.8e-4 planar2, 1.7e-9 PUMA 560, 4.1e-11 iiwa 7; the
@@ -26,11 +28,13 @@
 #include "scenario/yaml_map.hpp"
 #include "simulation/manipulator_run.hpp"
 #include "simulation/trajectory_scaling.hpp"
+#include "simulation/uniform_slowdown.hpp"
 
 namespace tss::scaling {
 namespace {
 
 constexpr int kCasesPerArm = 70;
+constexpr double kSettle = 0.1;  // [s] after u_d stops, for a run to finish on u_f
 
 struct Worst {
   double kinematic = 0, torque = 0, lead = 0;
@@ -39,6 +43,12 @@ struct Worst {
   long moving = 0;       // runs still moving at the end, short of u_f (the run too short)
   long unexplained = 0;  // runs at rest short of u_f although their path can be held everywhere
   long outside = 0, undeclared = 0;  // samples outside the reported bounds (2.11); not declared
+  // Runs still moving at the end whose time law, slowed down uniformly until it keeps every limit,
+  // would have finished within the run (the TSS slower than that slow-down), and those compared;
+  // on paths that can be held at rest within the TSS's torque range everywhere, and on the others
+  // (where the slow-down may use the torque that the TSS holds back, printed only).
+  long slower = 0, compared = 0, slower_unheld = 0, compared_unheld = 0;
+  std::string slower_where;
   std::vector<double> torques, flips;
   std::string creeping;  // which cases crept: index, when near u_f, u_f - u at the end
   std::string kinematic_where;   // the case, column and time of the largest kinematic excess
@@ -47,7 +57,13 @@ struct Worst {
   std::string unexplained_where;  // the runs that stop short although their path can be held
 };
 
-void check_run(const scenario::ManipulatorScenario& s, const simulation::ManipulatorRunResult& run, Worst& w) {
+// How a run ended: still moving, short of u_f; on a path that can be held at rest within the TSS's
+// torque range everywhere (no holding-torque note).
+struct RunEnd {
+  bool moving, held;
+};
+
+RunEnd check_run(const scenario::ManipulatorScenario& s, const simulation::ManipulatorRunResult& run, Worst& w) {
   const io::Trace& t = run.trace;
   const Eigen::Index n = s.dof();
   const scaling::JointLimits& limits = s.limits.at(0);
@@ -111,7 +127,8 @@ void check_run(const scenario::ManipulatorScenario& s, const simulation::Manipul
   });
   if (!held) ++w.unheld;
   const bool at_rest = t.at(t.row_count() - 1, du) <= 1e-9;
-  if (!finished && !at_rest) ++w.moving;
+  const bool moving_at_end = !finished && !at_rest;
+  if (moving_at_end) ++w.moving;
   if (!finished && at_rest && held) {
     ++w.unexplained;
     w.unexplained_where += " case " + std::to_string(w.torques.size()) + " (u_f - u at the end " + std::to_string(end_gap) + ")";
@@ -126,6 +143,7 @@ void check_run(const scenario::ManipulatorScenario& s, const simulation::Manipul
   w.torque = std::max(w.torque, torque);
   w.torques.push_back(torque);
   w.flips.push_back(static_cast<double>(flips) / std::max(1e-9, static_cast<double>(moving) * s.header.sample_time));
+  return {moving_at_end, held};
 }
 
 double median(std::vector<double> v) {
@@ -171,18 +189,34 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
     s.scaling_settings.method = ScalingMethod::profile;
     s.sensor.seed = random();
     const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
-    check_run(s, run, w);
+    if (const RunEnd end = check_run(s, run, w); end.moving) {
+      // Not finished: would the fastest uniform slow-down have (with kSettle to spare)?
+      ++(end.held ? w.compared : w.compared_unheld);
+      const auto uniform = simulation::fastest_uniform_slowdown(s);
+      if (uniform && uniform->end_time + kSettle <= s.header.duration) {
+        if (!end.held) {
+          ++w.slower_unheld;
+          continue;
+        }
+        ++w.slower;
+        char where[160];
+        std::snprintf(where, sizeof where, " case %d (the uniform slow-down k = %.3f ends at %.3f s of %.3f s)", c,
+                      uniform->slowdown, uniform->end_time, s.header.duration);
+        w.slower_where += where;
+      }
+    }
   }
   std::printf("%s, %d random splines, profile method: kinematic excess at most %.3g (%s); u ahead of u_d at most "
-              "%.3g (%s); backward steps %ld; invalid intervals %ld; outside the reported bounds %ld samples, %ld of them undeclared; finished %ld, still moving at the end %ld (the paths of %ld cannot be held at rest within the TSS's torque range somewhere), creeping %ld; torque or torque-rate "
+              "%.3g (%s); backward steps %ld; invalid intervals %ld; outside the reported bounds %ld samples, %ld of them undeclared; finished %ld, still moving at the end %ld (the paths of %ld cannot be held at rest within the TSS's torque range somewhere), creeping %ld; slower than the uniform slow-down %ld of the %ld compared (on paths not held: %ld of %ld); torque or torque-rate "
               "excess median %.3g, max %.3g; jerk sign changes per second median %.1f, max %.1f\n",
-              GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.lead_where.c_str(), w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.moving, w.unheld, w.creep,
+              GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.lead_where.c_str(), w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.moving, w.unheld, w.creep, w.slower, w.compared, w.slower_unheld, w.compared_unheld,
               median(w.torques), w.torque, median(w.flips), *std::max_element(w.flips.begin(), w.flips.end()));
   EXPECT_LE(w.kinematic, 1e-6) << w.kinematic_where;
   EXPECT_LE(w.lead, 0.001) << w.lead_where;
   EXPECT_EQ(w.backward, 0);
   EXPECT_EQ(w.invalid, 0);
   EXPECT_EQ(w.creep, 0) << w.creeping;
+  EXPECT_EQ(w.slower, 0) << w.slower_where;
   EXPECT_EQ(w.unexplained, 0) << w.unexplained_where;
   EXPECT_EQ(w.undeclared, 0) << w.undeclared_where;
 }
