@@ -25,28 +25,21 @@ void least_violation(const Interval& in, double reserve_low, double floor_high, 
   high = std::max(in.hi, floor_high);
 }
 
-// One cap condition, c v^k + gamma v^2 + beta v <= budget (k = 2 or 3; gamma = 0 for k = 2).
-struct Condition {
-  double c, gamma, beta, budget;
-};
-
 bool positive_finite(double x) { return x > 0 && std::isfinite(x); }
 
-// make(s, w) with the box [-s, 0] x [-w, w] scaled down until it takes at most
-// BoundsEstimator::kReserveShare of the budget at rest, make(0, 0)'s. The budget is affine in the
-// box's scale (each condition's reserve term is |coefficient| s or |coefficient| w), so the scale
-// is found in closed form.
-template <class Make>
-Condition within_reserve_share(const Make& make, double s, double w) {
-  const Condition hold = make(0.0, 0.0);
-  if (hold.budget < 0) return hold;
-  const Condition full = make(s, w);
-  const double taken = hold.budget - full.budget;
-  constexpr double share = BoundsEstimator::kReserveShare;
-  if (taken <= share * hold.budget) return full;
-  const double scale = share * hold.budget / taken;
-  return make(scale * s, scale * w);
-}
+// One cap condition, c v^k + gamma v^2 + beta v <= budget (k = 2 or 3; gamma = 0 for k = 2), with
+// the braking box [-s, 0] x [-w, w] scaled by a factor in [0, 1]: beta = beta_hold + factor
+// beta_box, budget = budget_hold - factor budget_box (each of the box's terms is |coefficient| s or
+// |coefficient| w, so both are affine in the factor).
+struct Condition {
+  double c, gamma, beta_hold, beta_box, budget_hold, budget_box;
+  // 1, or less where the box would take more than BoundsEstimator::kReserveShare of the budget at
+  // rest (then it takes that share).
+  double box_factor() const {
+    constexpr double share = BoundsEstimator::kReserveShare;
+    return budget_box <= share * budget_hold ? 1.0 : share * budget_hold / budget_box;
+  }
+};
 
 }  // namespace
 
@@ -65,43 +58,34 @@ BoundsEstimator::BoundsEstimator(Eigen::Index dof, const BoundsOptions& options)
 
 double BoundsEstimator::speed_cap(const PathPoint& p, const TorqueAlongPath& t, const JointLimits& lim,
                                   double ceiling) const {
-  const double s_reserve = options_.braking_deceleration, w_reserve = options_.jerk_reserve;
+  const double s = options_.braking_deceleration, w = options_.jerk_reserve;
   double cap = ceiling;
-  // make(s, w) gives the condition with braking box [-s, 0] x [-w, w], shrunk to its share of the
-  // budget at rest; ignored if it fails at rest even without the box.
-  const auto quadratic = [&](auto make) {
-    const Condition k = within_reserve_share(make, s_reserve, w_reserve);
-    if (k.budget >= 0) cap = std::min(cap, speed_limit_quadratic(k.c, k.beta, k.budget, cap));
+  // Each condition with its braking box shrunk to its share of the budget at rest; ignored if it
+  // fails at rest even without the box.
+  const auto quadratic = [&](const Condition& k) {
+    if (k.budget_hold < 0) return;
+    const double f = k.box_factor();
+    cap = std::min(cap, speed_limit_quadratic(k.c, k.beta_hold + f * k.beta_box, k.budget_hold - f * k.budget_box, cap));
   };
-  const auto cubic = [&](auto make) {
-    const Condition k = within_reserve_share(make, s_reserve, w_reserve);
-    if (k.budget >= 0) cap = std::min(cap, speed_limit_cubic(k.c, k.gamma, k.beta, k.budget, cap));
+  const auto cubic = [&](const Condition& k) {
+    if (k.budget_hold < 0) return;
+    const double f = k.box_factor();
+    cap = std::min(cap, speed_limit_cubic(k.c, k.gamma, k.beta_hold + f * k.beta_box, k.budget_hold - f * k.budget_box, cap));
   };
   for (Eigen::Index i = 0; i < dof_; ++i) {
     const double df = p.df[i], ddf = p.ddf[i], dddf = p.dddf[i];
     const double a = t.a[i], b0 = t.b0[i], b1 = t.b1[i], b2 = t.b2[i], spread = t.spread[i];
     const double r0 = t.r0[i], r1 = t.r1[i], r1_ddu = t.r1_ddu[i], r2 = t.r2[i], r3 = t.r3[i];
+    using std::abs;
     using std::max;
-    quadratic([&](double s, double) { return Condition{ddf, 0, 0, lim.acceleration_max[i] - max(0.0, -df * s)}; });
-    quadratic([&](double s, double) { return Condition{-ddf, 0, 0, -lim.acceleration_min[i] - max(0.0, df * s)}; });
-    quadratic([&](double s, double) {
-      return Condition{b2, 0, b1, lim.torque_max[i] - spread - b0 - max(0.0, -a * s)};
-    });
-    quadratic([&](double s, double) {
-      return Condition{-b2, 0, -b1, b0 - lim.torque_min[i] - spread - max(0.0, a * s)};
-    });
-    cubic([&](double s, double w) {
-      return Condition{dddf, 0, max(0.0, -3 * ddf * s), lim.jerk_max[i] - std::abs(df) * w};
-    });
-    cubic([&](double s, double w) {
-      return Condition{-dddf, 0, max(0.0, 3 * ddf * s), -lim.jerk_min[i] - std::abs(df) * w};
-    });
-    cubic([&](double s, double w) {
-      return Condition{r3, r2, r1 + max(0.0, -r1_ddu * s), lim.torque_rate_max[i] - r0 - std::abs(a) * w};
-    });
-    cubic([&](double s, double w) {
-      return Condition{-r3, -r2, -(r1 - max(0.0, r1_ddu * s)), r0 - std::abs(a) * w - lim.torque_rate_min[i]};
-    });
+    quadratic({ddf, 0, 0, 0, lim.acceleration_max[i], max(0.0, -df) * s});
+    quadratic({-ddf, 0, 0, 0, -lim.acceleration_min[i], max(0.0, df) * s});
+    quadratic({b2, 0, b1, 0, lim.torque_max[i] - spread - b0, max(0.0, -a) * s});
+    quadratic({-b2, 0, -b1, 0, b0 - lim.torque_min[i] - spread, max(0.0, a) * s});
+    cubic({dddf, 0, 0, max(0.0, -3 * ddf) * s, lim.jerk_max[i], abs(df) * w});
+    cubic({-dddf, 0, 0, max(0.0, 3 * ddf) * s, -lim.jerk_min[i], abs(df) * w});
+    cubic({r3, r2, r1, max(0.0, -r1_ddu) * s, lim.torque_rate_max[i] - r0, abs(a) * w});
+    cubic({-r3, -r2, -r1, max(0.0, r1_ddu) * s, r0 - lim.torque_rate_min[i], abs(a) * w});
   }
   return cap;
 }
