@@ -806,11 +806,16 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // Arrival: within kAimGap of u_f, all but at rest, with u_d at rest there, the state steps onto
   // rest on u_f exactly (with the jerk that takes u'' to 0, within U). The filter's landing leaves
   // a residual (u'' of 4.4e-3 u/s^2 on a random PUMA 560 spline) about which it then dithers, u
-  // going back and forth by 7e-10.
+  // going back and forth by 7e-10. So does a step that lands within kArrivalGap of u_f, all but at
+  // rest: a period earlier than settling there (docs/tss.md#online).
   const double length = path_->length(), T = filter_.sample_time();
+  const auto arrived = [&](const filter::State& s, double gap) {
+    return std::abs(length - s.x) <= gap * length && std::abs(s.dx) <= kAimGap * length / T &&
+           std::abs(s.ddx) <= 0.5 * jerk_bound(bounds) * T;
+  };
   if (input.desired.du == 0 && input.desired.u >= (1 - kAimGap) * length &&
-      std::abs(length - now.x) <= kAimGap * length && std::abs(now.dx) <= kAimGap * length / T &&
-      std::abs(now.ddx) <= 0.5 * jerk_bound(bounds) * T) {
+      (arrived(now, kAimGap) ||
+       (arrived(chosen_filter.state(), kArrivalGap) && std::abs(now.ddx) <= jerk_bound(bounds) * T))) {
     chosen_filter.reset({length, 0.0, 0.0});
     sample = {chosen_filter.state(), -now.ddx / T};
   } else if (chosen_filter.state().x < now.x && std::abs(now.ddx) <= jerk_bound(bounds) * T) {
