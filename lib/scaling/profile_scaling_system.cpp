@@ -567,6 +567,10 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
     const double cap = speed_cap_at(ahead, std::min(du, target_at(ahead).first), effective_);
     target_speed_ = std::min(target_speed_, std::sqrt(cap * cap + 2 * a * d));
   }
+  // A target below the speed the arrival takes for rest is rest: landing on such a speed, the
+  // filter cycled over three periods about it (u'' +- 8.7e-5 u/s^2 at 8.7e-8 u/s, 395 jerk sign
+  // changes per second, before a point a random iiwa 7 spline cannot be held at).
+  if (target_speed_ <= kAimGap * path_->length() / T) target_speed_ = 0;
   return bounds;
 }
 
