@@ -264,7 +264,7 @@ TEST(BoundsEstimator, BrakingBoxTakesAtMostItsShareOfTheBudget) {
   lim.torque_max = Eigen::VectorXd::Constant(1, 6);
   lim.torque_rate_min = Eigen::VectorXd::Constant(1, -1e6);
   lim.torque_rate_max = Eigen::VectorXd::Constant(1, 1e6);
-  const double taken = 0.2382 * options.braking_deceleration;  // the box's share of the upper torque budget
+  const double taken = 0.2382 * options.braking_deceleration;  // what the full box takes of the upper torque budget
   // Joint 2 of a random planar2 spline where the cap crawled (the centrifugal term helps): a
   // budget at rest of 1.916 N m, of which the box took 1.906. The box's share leaves 0.575, above
   // the 0.173 that -0.0952 v^2 + 0.2564 v reaches at most: no cap (it was 0.039 u/s).

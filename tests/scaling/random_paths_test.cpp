@@ -4,8 +4,8 @@
 // of random travel time (0.4-2 s, mostly too fast for the arm's torque limits). Every sample of every run is checked: every interval reported valid, u never going
 // back, landing exactly on u_f when the run reaches it with 0.5 s to spare, every run at rest
 // short of u_f explained by a holding-torque note on its path, every run still moving at its end
-// on a path held everywhere slower than nothing: the fastest uniform slow-down of its time law
-// (simulation/uniform_slowdown.hpp) must not have finished within the run either, and kinematic limits
+// on a path held everywhere no slower than the fastest uniform slow-down of its time law
+// (simulation/uniform_slowdown.hpp; it must not have finished within the run either), kinematic limits
 // within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured), no sample outside the
 // reported bounds (2.11) that the TSS did not declare (the TSS issue's target). Asserted as
 // measured: u ahead of u_d by at most 0.001 (8.8e-4 planar2, 1.7e-9 PUMA 560, 4.1e-11 iiwa 7; the
@@ -193,11 +193,9 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
       // Not finished: would the fastest uniform slow-down have (with kSettle to spare)?
       ++(end.held ? w.compared : w.compared_unheld);
       const auto uniform = simulation::fastest_uniform_slowdown(s);
-      if (uniform && uniform->end_time + kSettle <= s.header.duration) {
-        if (!end.held) {
-          ++w.slower_unheld;
-          continue;
-        }
+      const bool uniform_finished = uniform && uniform->end_time + kSettle <= s.header.duration;
+      if (uniform_finished && !end.held) ++w.slower_unheld;
+      if (uniform_finished && end.held) {
         ++w.slower;
         char where[160];
         std::snprintf(where, sizeof where, " case %d (the uniform slow-down k = %.3f ends at %.3f s of %.3f s)", c,
