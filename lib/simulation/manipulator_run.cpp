@@ -15,6 +15,11 @@ namespace tss::simulation {
 
 namespace {
 
+// ManipulatorSummary::jerk_sign_changes_per_second: a jerk below the floor has no sign, and u
+// moves above the speed (the figures of the TSS issue and of tss_scaling_random_path_tests).
+constexpr double kJerkSignFloor = 1e-9;  // [u/s^3]
+constexpr double kMovingSpeed = 1e-9;    // [u/s]
+
 // How far x lies outside [lower, upper] (0 inside).
 double excess(double x, double lower, double upper) {
   return std::max({lower - x, x - upper, 0.0});
@@ -91,6 +96,8 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   summary.motion_time = std::numeric_limits<double>::quiet_NaN();
   sink.begin(columns, static_cast<std::size_t>(samples));
   double step_total = 0, control_total = 0;
+  long jerk_sign_changes = 0, moving_samples = 0;
+  int last_jerk_sign = 0;
 
   const auto start = std::chrono::steady_clock::now();
   for (long k = 0; k < samples; ++k) {
@@ -124,6 +131,10 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
     for (long i = 0; i < n; ++i) row[c++] = s.reference.dddq[i];
     row[c++] = static_cast<double>(s.parameter.status);
     if (std::isnan(summary.motion_time) && at_path_end(p.u, u_final)) summary.motion_time = s.t;
+    const int jerk_sign = (p.dddu > kJerkSignFloor) - (p.dddu < -kJerkSignFloor);
+    if (jerk_sign != 0 && last_jerk_sign != 0 && jerk_sign != last_jerk_sign) ++jerk_sign_changes;
+    if (jerk_sign != 0) last_jerk_sign = jerk_sign;
+    if (p.du > kMovingSpeed) ++moving_samples;
     for (std::size_t flag = 0; flag < summary.status_samples.size(); ++flag) {
       if ((s.parameter.status >> flag) & 1u) ++summary.status_samples[flag];
     }
@@ -136,6 +147,10 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sink.end();
   summary.real_time_factor = static_cast<double>(samples) * scenario.header.sample_time / wall;
+  if (moving_samples > 0) {
+    summary.jerk_sign_changes_per_second =
+        static_cast<double>(jerk_sign_changes) / (static_cast<double>(moving_samples) * scenario.header.sample_time);
+  }
   summary.mean_step_seconds = step_total / static_cast<double>(samples);
   summary.mean_control_seconds = control_total / static_cast<double>(samples);
   return result;
@@ -193,6 +208,7 @@ std::string manipulator_summary_json(const ManipulatorSummary& summary) {
   for (const std::string& note : summary.notes) json.value("", note);
   json.end_array();
   json.value("motion_time", summary.motion_time);
+  json.value("jerk_sign_changes_per_second", summary.jerk_sign_changes_per_second);
   json.value("real_time_factor", summary.real_time_factor);
   json.begin_object("step_time");
   json.value("mean", summary.mean_step_seconds);

@@ -44,6 +44,9 @@ struct ManipulatorSummary {
   // reactive TSS creeps over the last 1e-4, docs/contracts.md#manipulator-summary); NaN when the
   // run ends before (written as null).
   double motion_time = 0;                   // [s]
+  // Sign changes of u''' (beyond +-1e-9 u/s^3; a zero keeps the last sign) per second of motion,
+  // the samples with u' > 1e-9 u/s; 0 where u never moves [1/s].
+  double jerk_sign_changes_per_second = 0;
   double real_time_factor = 0;              // simulated time / wall-clock time of the run
   double mean_step_seconds = 0, max_step_seconds = 0;        // one control period, with physics
   double mean_control_seconds = 0, max_control_seconds = 0;  // sensor, Kalman, source, IDC only

@@ -13,6 +13,7 @@
 #include "support/scenario_files.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/manipulator_run.hpp"
+#include "simulation/trajectory_scaling.hpp"
 
 namespace {
 
@@ -162,6 +163,36 @@ TEST(ManipulatorRun, MotionTimeIsWhenTheParameterReachesTheEnd) {
   const auto cut = run_manipulator(testing::load_scenario("motion-cut", testing::planar2_yaml(short_run)));
   EXPECT_TRUE(std::isnan(cut.summary.motion_time));
   EXPECT_NE(manipulator_summary_json(cut.summary).find("\"motion_time\": null"), std::string::npos);
+}
+
+// jerk_sign_changes_per_second, read off the trace as docs/contracts.md#manipulator-summary defines
+// it: on a scaled run, and on an unscaled one, where u = u_d follows a quintic law (two changes).
+TEST(ManipulatorRun, JerkSignChangesAreCountedPerSecondOfMotion) {
+  const auto dir = testing::source_dir() / "scenarios" / "manipulator";
+  for (const char* name : {"planar2-torque-scaled", "planar2-torque-noscale"}) {
+    const auto s = load_file(dir / (std::string(name) + ".yaml"));
+    const auto run = s.scaling ? run_manipulator(s, simulation::make_trajectory_scaling(s)) : run_manipulator(s);
+    const std::size_t du = run.trace.column_index("du"), dddu = run.trace.column_index("dddu");
+    long changes = 0, moving = 0;
+    int last = 0;
+    for (std::size_t r = 0; r < run.trace.row_count(); ++r) {
+      const double jerk = run.trace.at(r, dddu);
+      const int sign = jerk > 1e-9 ? 1 : jerk < -1e-9 ? -1 : 0;
+      if (sign != 0 && last != 0 && sign != last) ++changes;
+      if (sign != 0) last = sign;
+      if (run.trace.at(r, du) > 1e-9) ++moving;
+    }
+    ASSERT_GT(moving, 0) << name;
+    EXPECT_DOUBLE_EQ(run.summary.jerk_sign_changes_per_second,
+                     static_cast<double>(changes) / (static_cast<double>(moving) * s.header.sample_time))
+        << name;
+    if (s.scaling) {
+      EXPECT_GT(changes, 2) << name;
+    } else {
+      EXPECT_EQ(changes, 2) << name;
+    }
+    EXPECT_NE(manipulator_summary_json(run.summary).find("\"jerk_sign_changes_per_second\": "), std::string::npos);
+  }
 }
 
 TEST(ManipulatorRun, ShippedScenariosRunAndShowFeasibleAndTooFastLaws) {
