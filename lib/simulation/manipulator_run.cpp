@@ -15,8 +15,8 @@ namespace tss::simulation {
 
 namespace {
 
-// ManipulatorSummary::jerk_sign_changes_per_second: a jerk below the floor has no sign, and u
-// moves above the speed (the figures of the TSS issue and of tss_scaling_random_path_tests).
+// ManipulatorSummary::jerk_sign_changes_per_second (docs/contracts.md#manipulator-summary): a jerk
+// below the floor has no sign, and u moves above the speed (the count the scaling tests print).
 constexpr double kJerkSignFloor = 1e-9;  // [u/s^3]
 constexpr double kMovingSpeed = 1e-9;    // [u/s]
 
