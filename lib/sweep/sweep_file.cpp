@@ -87,15 +87,18 @@ AxisSpec read_axis(const scenario::YamlMap& axes, Axis axis) {
   }
   if (!node.IsSequence() || node.size() == 0) {
     fail_at(node, file, where,
-            is_seed ? "expected a list of whole numbers >= 0, or random" : "expected a list of numbers, or {uniform: [low, high]}");
+            is_seed ? "expected a list of whole numbers from 0 to 2^53, or random" : "expected a list of numbers, or {uniform: [low, high]}");
   }
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string item = where + "[" + std::to_string(i) + "]";
     double value = 0;
     if (is_seed) {
+      // (Every axis value is held as a double, exact for whole numbers up to 2^53: a larger seed
+      // would run as another one.)
+      constexpr long kLargestSeed = 1L << 53;
       long seed = 0;
-      if (!node[i].IsScalar() || !YAML::convert<long>::decode(node[i], seed) || seed < 0) {
-        fail_at(node[i], file, item, "expected a whole number >= 0");
+      if (!node[i].IsScalar() || !YAML::convert<long>::decode(node[i], seed) || seed < 0 || seed > kLargestSeed) {
+        fail_at(node[i], file, item, "expected a whole number from 0 to 9007199254740992 (2^53)");
       }
       value = static_cast<double>(seed);
     } else {

@@ -93,7 +93,9 @@ TEST(SweepFile, BadFilesAreLocatedErrors) {
   EXPECT_TRUE(check(head + "  mass_scale: [1, 0]\n", 4, "axes.mass_scale[1]", "expected a scale > 0"));
   EXPECT_TRUE(check(head + "  speeed: [1]\n", 4, "axes.speeed", "unknown key"));
   EXPECT_TRUE(check(head + "  speed: {uniform: [2, 1]}\n", 4, "axes.speed.uniform", ""));
-  EXPECT_TRUE(check(head + "  seed: [1, -2]\n", 4, "axes.seed[1]", "whole number >= 0"));
+  EXPECT_TRUE(check(head + "  seed: [1, -2]\n", 4, "axes.seed[1]", "whole number from 0 to 9007199254740992"));
+  // (2^53 + 1 would run as 2^53: held as a double.)
+  EXPECT_TRUE(check(head + "  seed: [9007199254740992, 9007199254740993]\n", 4, "axes.seed[1]", "(2^53)"));
   EXPECT_TRUE(check(head + "  seed: random\n", 1, "draws", "missing required key"));
   EXPECT_TRUE(check(head + "  seed: [1]\ndraws: 3\n", 5, "draws", "only for random axes"));
   EXPECT_TRUE(check(head + "  disturbance: [3]\n", 4, "axes.disturbance[0]", "a disturbance block or none"));
