@@ -570,7 +570,7 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   // A target below the speed the arrival takes for rest is rest: landing on such a speed, the
   // filter cycled over three periods about it (u'' +- 8.7e-5 u/s^2 at 8.7e-8 u/s, 395 jerk sign
   // changes per second, before a point a random iiwa 7 spline cannot be held at).
-  if (target_speed_ <= kAimGap * path_->length() / T) target_speed_ = 0;
+  if (target_speed_ <= rest_speed()) target_speed_ = 0;
   return bounds;
 }
 
@@ -814,7 +814,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   // rest: a period earlier than settling there (docs/tss.md#online).
   const double length = path_->length(), T = filter_.sample_time();
   const auto arrived = [&](const filter::State& s, double gap) {
-    return std::abs(length - s.x) <= gap * length && std::abs(s.dx) <= kAimGap * length / T &&
+    return std::abs(length - s.x) <= gap * length && std::abs(s.dx) <= rest_speed() &&
            std::abs(s.ddx) <= 0.5 * jerk_bound(bounds) * T;
   };
   if (input.desired.du == 0 && input.desired.u >= (1 - kAimGap) * length &&

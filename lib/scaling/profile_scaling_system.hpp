@@ -241,6 +241,8 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr double kAimTolerance = 1e-11;  // of u_f: a pass below it is rounding
   static constexpr double kAimGap = 1e-9;  // of u_f: u behind u_d by more is catching up
   static constexpr double kArrivalGap = 1e-8;  // of u_f: a step landing closer to it lands on it
+  // The speed the arrival takes for rest, kAimGap of u_f a period [u/s].
+  double rest_speed() const { return kAimGap * path_->length() / filter_.sample_time(); }
   // Narrowed this share of a bound (at least 1) inside it, for what the anticipation does not
   // predict exactly: the next state's own move with the narrowed jerk, the disturbance's curvature.
   static constexpr double kAnticipationMargin = 1e-9;

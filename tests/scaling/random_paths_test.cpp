@@ -68,10 +68,8 @@ RunEnd check_run(const scenario::ManipulatorScenario& s, const simulation::Manip
   const Eigen::Index n = s.dof();
   const scaling::JointLimits& limits = s.limits.at(0);
   const auto col = [&](const std::string& name) { return t.column_index(name); };
-  const std::size_t u = col("u"), u_d = col("u_d"), du = col("du"), jerk = col("dddu");
+  const std::size_t u = col("u"), u_d = col("u_d"), du = col("du");
   double torque = 0;
-  long flips = 0, moving = 0;
-  int last_sign = 0;
   for (std::size_t k = 0; k < t.row_count(); ++k) {
     for (Eigen::Index i = 0; i < n; ++i) {
       std::string joint = ".";  // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "." + s
@@ -104,10 +102,6 @@ RunEnd check_run(const scenario::ManipulatorScenario& s, const simulation::Manip
       w.lead = t.at(k, u) - t.at(k, u_d);
       w.lead_where = "case " + std::to_string(w.torques.size()) + " at t = " + std::to_string(t.at(k, 0));
     }
-    const int sign = (t.at(k, jerk) > 1e-9) - (t.at(k, jerk) < -1e-9);
-    if (sign != 0 && last_sign != 0 && sign != last_sign) ++flips;
-    if (sign != 0) last_sign = sign;
-    if (t.at(k, du) > 1e-9) ++moving;
   }
   const double end_gap = std::abs(s.path->length() - t.at(t.row_count() - 1, u));
   for (std::size_t k = 0; k < t.row_count(); ++k) {
@@ -142,7 +136,7 @@ RunEnd check_run(const scenario::ManipulatorScenario& s, const simulation::Manip
   }
   w.torque = std::max(w.torque, torque);
   w.torques.push_back(torque);
-  w.flips.push_back(static_cast<double>(flips) / std::max(1e-9, static_cast<double>(moving) * s.header.sample_time));
+  w.flips.push_back(run.summary.jerk_sign_changes_per_second);
   return {moving_at_end, held};
 }
 

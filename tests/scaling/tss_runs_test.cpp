@@ -165,18 +165,12 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
   const Excess kinematic = judge(s, t, 2e-6, 1e9, 1e9);
   EXPECT_LE(kinematic.worst, 0) << kinematic.where;
   const Excess raw = judge(s, t, 0, 0, 0);
-  const std::size_t u = t.column_index("u"), u_d = t.column_index("u_d"), du = t.column_index("du");
-  const std::size_t jerk = t.column_index("dddu");
+  const std::size_t u = t.column_index("u"), u_d = t.column_index("u_d");
   double lead = 0;
-  long backward = 0, flips = 0, moving = 0;
-  int last_sign = 0;
+  long backward = 0;
   for (std::size_t k = 0; k < t.row_count(); ++k) {
     lead = std::max(lead, t.at(k, u) - t.at(k, u_d));
     if (k > 0 && t.at(k, u) < t.at(k - 1, u) - 1e-12 * s.path->length()) ++backward;
-    const int sign = (t.at(k, jerk) > 1e-9) - (t.at(k, jerk) < -1e-9);
-    if (sign != 0 && last_sign != 0 && sign != last_sign) ++flips;
-    if (sign != 0) last_sign = sign;
-    if (t.at(k, du) > 1e-9) ++moving;
   }
   EXPECT_EQ(backward, 0);
   EXPECT_LE(lead, 1e-9 * s.path->length());
@@ -197,8 +191,7 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
               "second of motion; u_f - u at the end %.3g\n",
               GetParam().c_str(), raw.worst, raw.where.c_str(), lead, inside.outside, inside.worst,
               run.summary.status_samples[3], run.summary.status_samples[4],
-              static_cast<double>(flips) / std::max(1e-9, static_cast<double>(moving) * s.header.sample_time),
-              end_gap);
+              run.summary.jerk_sign_changes_per_second, end_gap);
 }
 
 // The TSS issue asks the torque and torque rate to hold within 1e-3 of their limits with the
