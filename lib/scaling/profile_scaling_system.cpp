@@ -30,6 +30,13 @@ bool inside(const filter::State& s, const filter::Bounds& b) {
   return s.dx >= b.dx_min && s.dx <= b.dx_max && s.ddx >= b.ddx_min && s.ddx <= b.ddx_max;
 }
 
+// Whether even the fastest stop within b from s ends more than `tolerance` past `end` [u].
+bool stops_past(const filter::State& s, const filter::Bounds& b, double end, double tolerance, double T) {
+  if (!(s.dx > 0 && b.ddx_min < 0 && b.ddx_max > 0 && b.dddx_min < 0 && b.dddx_max > 0)) return false;
+  const filter::StopLimits limits{b.dddx_max, -b.dddx_min, b.ddx_max, -b.ddx_min};
+  return s.x + filter::fastest_stop(s.dx, s.ddx, limits, T).offset > end + tolerance;
+}
+
 // Where a bound of the anticipation should be for the state to land on its own bound there:
 // the bound there is a function g of the landing value; aim() returns the secant's root of
 // g(b) = b through the last two (landing, bound there) pairs, or the bound there when there is
@@ -729,7 +736,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     rest_ddu_min_ = intervals_at(path_->length(), 0.0, 0.0, effective_, kBoundsOnly, elsewhere_sample_).bounds.ddx_min;
     rest_version_ = effective_version_;
   }
-  const double rest_ddu_min = std::min(now.ddx, kBrakeEndShare * rest_ddu_min_);
+  double rest_ddu_min = std::min(now.ddx, kBrakeEndShare * rest_ddu_min_);
   // Step 2: the filter follows whichever of u_d, the speed reference and rest at u_f asks for the
   // smallest jerk (the last keeps it from running past the end of the path), tried on copies;
   // during a catch-up, a step on u_d whose landing would pass it within kAimHorizon periods aims
@@ -746,6 +753,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   const bool aim = catching_up && input.desired.u - now.x > kAimGap * path_->length() && input.desired.du > 0;
   double aimed_behind = aim ? aimed_behind_ : 0.0;  // [u]
   if (aimed_behind > 0) desired.r -= aimed_behind;
+  bool braked_whole = false;
   for (int attempt = 0, aimed = 0;;) {
     filter::Bounds toward_desired = bounds, toward_rest = bounds;
     toward_desired.ddx_min = std::max(bounds.ddx_min, desired_ddu_min);
@@ -787,6 +795,16 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
         chosen_filter = trial;
         chosen_bounds = *candidate_bounds[c];
       }
+    }
+    // A step from which even the fastest stop within the bounds passes u_f is made again with
+    // the whole of S- toward u_d and rest, once: braking at their share, the landing onto rest
+    // at u_f ran past it for good (puma560-torque2x without sensor noise: 3.8e-7 past u_f, the
+    // share of S- at the brake's end falling from -16.8 to -15.7 u/s^2 over the last 8 periods).
+    if (!braked_whole &&
+        stops_past(chosen_filter.state(), bounds, path_->length(), kAimTolerance * path_->length(), filter_.sample_time())) {
+      braked_whole = true;
+      desired_ddu_min = rest_ddu_min = bounds.ddx_min;
+      continue;
     }
     if (recovering_ || attempt == kAnticipationSteps) break;
     const filter::State& then = chosen_filter.state();

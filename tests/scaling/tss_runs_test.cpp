@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "containment.hpp"
 #include "path/path.hpp"
@@ -233,6 +234,57 @@ TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
   std::printf("largest torque or torque-rate excess without noise: %.3g (%s); the issue's target 1e-3\n", worst,
               worst_where.c_str());
   EXPECT_LE(worst, kNoiseFreeTorqueTolerance) << worst_where;
+}
+
+// The same without noise as a scenario file states it (noise_std and quantisation 0 in the file,
+// so the Kalman filter is tuned for no noise: its measurement variance is 0 and it follows the
+// measured positions). u never passes u_d or u_f by more than 1e-9 of u_f and lands on u_f
+// (before, on puma560-torque2x and -torque4x the landing onto rest ran 3.8e-7 past u_f for good).
+// The torque excess is printed and asserted as measured, so that it does not grow: 9.97e-3 of the
+// limit on puma560-torque2x (joint 1, where u'' swings up at 3500 u/s^3; the TSS issue's target is
+// 1e-3), docs/tss.md#what-holds-and-what-does-not.
+constexpr double kNoiseFreeFileTorqueTolerance = 0.011;
+
+TEST(Scaling, ProfileMethodWithoutNoiseInTheFileStopsOnTheEnd) {
+  const std::filesystem::path dir = TSS_SOURCE_DIR "/scenarios/manipulator";
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 12 && name.compare(name.size() - 12, 12, "-scaled.yaml") == 0) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 20u);
+  double worst = 0;
+  std::string worst_where;
+  for (const auto& file : files) {
+    YAML::Node root = YAML::LoadFile(file.string());
+    for (const char* key : {"noise_std", "quantisation"}) {
+      for (std::size_t i = 0; i < root["sensor"][key].size(); ++i) root["sensor"][key][i] = 0.0;
+    }
+    auto s = scenario::read_manipulator_scenario(scenario::YamlMap(root, file.string(), ""), file);
+    s.scaling_settings.method = ScalingMethod::profile;
+    for (const double variance : s.estimator.measurement_variance) ASSERT_EQ(variance, 0.0) << file;
+    const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
+    const io::Trace& t = run.trace;
+    const std::size_t u = t.column_index("u"), u_d = t.column_index("u_d");
+    const double length = s.path->length();
+    double lead = 0;
+    for (std::size_t k = 0; k < t.row_count(); ++k) lead = std::max(lead, t.at(k, u) - t.at(k, u_d));
+    const double end_gap = std::abs(t.at(t.row_count() - 1, u) - length);
+    const Excess e = judge(s, t, 1.0, 0, 0);
+    std::printf("%s, no noise in the file: u ahead of u_d at most %.3g, |u - u_f| at the end %.3g, torque or "
+                "torque-rate excess %.3g of the limit (%s)\n",
+                s.header.name.c_str(), lead, end_gap, e.worst, e.where.c_str());
+    EXPECT_LE(lead, 1e-9 * length) << file;
+    EXPECT_LE(end_gap, 1e-9 * length) << file;
+    if (e.worst > worst) {
+      worst = e.worst;
+      worst_where = s.header.name + ", " + e.where;
+    }
+  }
+  std::printf("largest torque or torque-rate excess without noise in the file: %.3g (%s); the issue's target 1e-3\n",
+              worst, worst_where.c_str());
+  EXPECT_LE(worst, kNoiseFreeFileTorqueTolerance) << worst_where;
 }
 
 // The high-speed feasibility problem (thesis §2.4) happens on the PUMA's torque case: at speed
