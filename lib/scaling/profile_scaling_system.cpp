@@ -463,7 +463,15 @@ double ProfileScalingSystem::pass_of_desired(const filter::JerkFilter& stepped, 
   filter::JerkFilter ahead = stepped;
   double passed = ahead.state().x - at(T).r;
   for (int k = 2; k <= horizon; ++k) {
+    // (Handed to the filter as next() hands u_d: where u_d''' < 0, the parabola osculating it where
+    // the three-sample landing ends. Handed the cubic's own parabolas, the copy rode |u_d'''| T^3
+    // ahead of it and took that for a pass, and the aim moved the step back and forth about u_d:
+    // jerk sign changes per second on the random planar2 splines median 38.7, max 241.5; 36.5 and
+    // 70.0 with it.)
     filter::Reference reference = at((k - 1) * T);
+    if (desired.dddu < 0) {
+      reference = filter::landing_reference({reference.r, reference.dr, reference.ddr}, desired.dddu, 3 * T);
+    }
     reference.r -= aim;
     ahead.step(reference, braking);
     passed = std::max(passed, ahead.state().x - at(k * T).r);
