@@ -452,8 +452,14 @@ double ProfileScalingSystem::pass_of_desired(const filter::JerkFilter& stepped, 
   braking.dddx_min *= kAimBrakeShare;
   // (The change of speed at the braking share of S- relative to u_d's acceleration, where that
   // bounds it: without it, the landing of a fast catch-up was counted short and the pass after
-  // the horizon was not seen.)
-  const double speed_change = std::abs(s.dx - desired.du), room = desired.ddu - braking.ddx_min;
+  // the horizon was not seen. The speed relative to u_d's still moves by a |a| / (2 jerk) while
+  // the relative acceleration a is brought to zero: from a slower u' accelerating hard, counted
+  // from the speed alone, the landing ended before the pass.)
+  const double relative_ddu = s.ddx - desired.ddu;
+  const double relative_du = s.dx - desired.du;
+  const double speed_change =
+      std::max(std::abs(relative_du), std::abs(relative_du + relative_ddu * std::abs(relative_ddu) / (2 * jerk)));
+  const double room = desired.ddu - braking.ddx_min;
   const double change_time = room <= 0 ? std::numeric_limits<double>::infinity()
                              : speed_change >= room * room / jerk ? room / jerk + speed_change / room
                                                                   : 2 * std::sqrt(speed_change / jerk);
@@ -751,7 +757,13 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   filter::Bounds chosen_bounds = bounds;
   filter::Sample sample;
   Landing speed_landing, upper_landing, lower_landing;
-  const bool aim = catching_up && input.desired.u - now.x > kAimGap * path_->length() && input.desired.du > 0;
+  // The aim from where the closing speed (u' with what it still gains, as for the brake's end
+  // above) passes u_d's: from u' > u_d' only, a slower u' accelerating hard was aimed once it had
+  // passed u_d' with u'' far above u_d'', too late to brake in time (u 8.8e-4 past u_d on a random
+  // planar2 spline). (Not the reference's acceleration at the brake's end: taken from the closing
+  // speed, it moved u_d's acceleration 0.49 s on while u was 2 u behind on iiwa7-jerk, 2.51 ->
+  // 2.55 s.)
+  const bool aim = closing > 0 && input.desired.u - now.x > kAimGap * path_->length() && input.desired.du > 0;
   double aimed_behind = aim ? aimed_behind_ : 0.0;  // [u]
   if (aimed_behind > 0) desired.r -= aimed_behind;
   for (int attempt = 0, aimed = 0;;) {
