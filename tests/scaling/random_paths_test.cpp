@@ -7,10 +7,9 @@
 // on a path held everywhere no slower than the fastest uniform slow-down of its time law
 // (simulation/uniform_slowdown.hpp; it must not have finished within the run either), kinematic limits
 // within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured), no sample outside the
-// reported bounds (2.11) that the TSS did not declare (the TSS issue's target). Asserted as
-// measured: u ahead of u_d by at most 0.001 (8.8e-4 planar2, 1.7e-9 PUMA 560, 4.1e-11 iiwa 7; the
-// target is 1e-9 of u_f). Torque excess and
-// the jerk's sign changes are printed.
+// reported bounds (2.11) that the TSS did not declare (the TSS issue's target), u never more than
+// 1e-9 of u_f ahead of u_d (the TSS issue's target; 5.1e-10 measured, 1.9e-9, 1.7e-9 and 4.1e-11
+// on planar2, PUMA 560 and iiwa 7 in u). Torque excess and the jerk's sign changes are printed.
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +37,7 @@ constexpr double kSettle = 0.1;  // [s] after u_d stops, for a run to finish on 
 
 struct Worst {
   double kinematic = 0, torque = 0, lead = 0;
+  double lead_share = 0;  // the largest lead as a share of the case's u_f
   long backward = 0, invalid = 0, creep = 0, finished = 0;
   long unheld = 0;       // runs whose path cannot be held at rest within the TSS's torque range somewhere
   long moving = 0;       // runs still moving at the end, short of u_f (the run too short)
@@ -53,6 +53,7 @@ struct Worst {
   std::string creeping;  // which cases crept: index, when near u_f, u_f - u at the end
   std::string kinematic_where;   // the case, column and time of the largest kinematic excess
   std::string lead_where;        // the case and time where u is furthest ahead of u_d
+  std::string lead_share_where;  // and where it is, as a share of u_f
   std::string undeclared_where;  // the cases with undeclared samples outside: how many, from when
   std::string unexplained_where;  // the runs that stop short although their path can be held
 };
@@ -98,6 +99,10 @@ RunEnd check_run(const scenario::ManipulatorScenario& s, const simulation::Manip
       ++w.invalid;
     }
     if (k > 0 && t.at(k, u) < t.at(k - 1, u) - 1e-12 * s.path->length()) ++w.backward;
+    if ((t.at(k, u) - t.at(k, u_d)) / s.path->length() > w.lead_share) {
+      w.lead_share = (t.at(k, u) - t.at(k, u_d)) / s.path->length();
+      w.lead_share_where = "case " + std::to_string(w.torques.size()) + " at t = " + std::to_string(t.at(k, 0));
+    }
     if (t.at(k, u) - t.at(k, u_d) > w.lead) {
       w.lead = t.at(k, u) - t.at(k, u_d);
       w.lead_where = "case " + std::to_string(w.torques.size()) + " at t = " + std::to_string(t.at(k, 0));
@@ -199,12 +204,12 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
     }
   }
   std::printf("%s, %d random splines, profile method: kinematic excess at most %.3g (%s); u ahead of u_d at most "
-              "%.3g (%s); backward steps %ld; invalid intervals %ld; outside the reported bounds %ld samples, %ld of them undeclared; finished %ld, still moving at the end %ld (the paths of %ld cannot be held at rest within the TSS's torque range somewhere), creeping %ld; slower than the uniform slow-down %ld of the %ld compared (on paths not held: %ld of %ld); torque or torque-rate "
+              "%.3g (%s), %.3g of u_f at most (%s); backward steps %ld; invalid intervals %ld; outside the reported bounds %ld samples, %ld of them undeclared; finished %ld, still moving at the end %ld (the paths of %ld cannot be held at rest within the TSS's torque range somewhere), creeping %ld; slower than the uniform slow-down %ld of the %ld compared (on paths not held: %ld of %ld); torque or torque-rate "
               "excess median %.3g, max %.3g; jerk sign changes per second median %.1f, max %.1f\n",
-              GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.lead_where.c_str(), w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.moving, w.unheld, w.creep, w.slower, w.compared, w.slower_unheld, w.compared_unheld,
+              GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.lead_where.c_str(), w.lead_share, w.lead_share_where.c_str(), w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.moving, w.unheld, w.creep, w.slower, w.compared, w.slower_unheld, w.compared_unheld,
               median(w.torques), w.torque, median(w.flips), *std::max_element(w.flips.begin(), w.flips.end()));
   EXPECT_LE(w.kinematic, 1e-6) << w.kinematic_where;
-  EXPECT_LE(w.lead, 0.001) << w.lead_where;
+  EXPECT_LE(w.lead_share, 1e-9) << w.lead_share_where;
   EXPECT_EQ(w.backward, 0);
   EXPECT_EQ(w.invalid, 0);
   EXPECT_EQ(w.creep, 0) << w.creeping;
