@@ -195,6 +195,28 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
               run.summary.jerk_sign_changes_per_second, end_gap);
 }
 
+// The largest excess over several runs, and where.
+struct WorstRun {
+  double excess = 0;
+  std::string where;
+  void take(const Excess& e, const std::string& run) {
+    if (e.worst <= excess) return;
+    excess = e.worst;
+    where = run + ", " + e.where;
+  }
+};
+
+// Every scaled scenario of the directory (harder pairs and the third arm included), sorted.
+std::vector<std::filesystem::path> scaled_scenario_files() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(TSS_SOURCE_DIR "/scenarios/manipulator")) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 12 && name.compare(name.size() - 12, 12, "-scaled.yaml") == 0) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 // The TSS issue asks the torque and torque rate to hold within 1e-3 of their limits with the
 // exact model and no sensor noise. Every scaled scenario of the directory (harder pairs and the
 // third arm included), the sensor's noise and quantisation set to 0 (the Kalman filter kept as
@@ -206,16 +228,9 @@ TEST_P(ScalingPair, ProfileMethodKeepsKinematicLimitsAndEndsExactly) {
 constexpr double kNoiseFreeTorqueTolerance = 0.0015;
 
 TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
-  const std::filesystem::path dir = TSS_SOURCE_DIR "/scenarios/manipulator";
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 12 && name.compare(name.size() - 12, 12, "-scaled.yaml") == 0) files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<std::filesystem::path> files = scaled_scenario_files();
   ASSERT_GE(files.size(), 20u);
-  double worst = 0;
-  std::string worst_where;
+  WorstRun worst;
   for (const auto& file : files) {
     auto s = load(file, ScalingMethod::profile);
     ASSERT_EQ(s.controller.mass_scale, 1.0) << file;
@@ -226,14 +241,11 @@ TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
     const Excess e = judge(s, run.trace, 1.0, 0, 0);
     std::printf("%s, no noise: torque or torque-rate excess %.3g of the limit (%s)\n", s.header.name.c_str(),
                 e.worst, e.where.c_str());
-    if (e.worst > worst) {
-      worst = e.worst;
-      worst_where = s.header.name + ", " + e.where;
-    }
+    worst.take(e, s.header.name);
   }
-  std::printf("largest torque or torque-rate excess without noise: %.3g (%s); the issue's target 1e-3\n", worst,
-              worst_where.c_str());
-  EXPECT_LE(worst, kNoiseFreeTorqueTolerance) << worst_where;
+  std::printf("largest torque or torque-rate excess without noise: %.3g (%s); the issue's target 1e-3\n", worst.excess,
+              worst.where.c_str());
+  EXPECT_LE(worst.excess, kNoiseFreeTorqueTolerance) << worst.where;
 }
 
 // The same without noise as a scenario file states it (noise_std and quantisation 0 in the file,
@@ -246,16 +258,9 @@ TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
 constexpr double kNoiseFreeFileTorqueTolerance = 0.011;
 
 TEST(Scaling, ProfileMethodWithoutNoiseInTheFileStopsOnTheEnd) {
-  const std::filesystem::path dir = TSS_SOURCE_DIR "/scenarios/manipulator";
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 12 && name.compare(name.size() - 12, 12, "-scaled.yaml") == 0) files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<std::filesystem::path> files = scaled_scenario_files();
   ASSERT_GE(files.size(), 20u);
-  double worst = 0;
-  std::string worst_where;
+  WorstRun worst;
   for (const auto& file : files) {
     YAML::Node root = YAML::LoadFile(file.string());
     for (const char* key : {"noise_std", "quantisation"}) {
@@ -277,14 +282,11 @@ TEST(Scaling, ProfileMethodWithoutNoiseInTheFileStopsOnTheEnd) {
                 s.header.name.c_str(), lead, end_gap, e.worst, e.where.c_str());
     EXPECT_LE(lead, 1e-9 * length) << file;
     EXPECT_LE(end_gap, 1e-9 * length) << file;
-    if (e.worst > worst) {
-      worst = e.worst;
-      worst_where = s.header.name + ", " + e.where;
-    }
+    worst.take(e, s.header.name);
   }
   std::printf("largest torque or torque-rate excess without noise in the file: %.3g (%s); the issue's target 1e-3\n",
-              worst, worst_where.c_str());
-  EXPECT_LE(worst, kNoiseFreeFileTorqueTolerance) << worst_where;
+              worst.excess, worst.where.c_str());
+  EXPECT_LE(worst.excess, kNoiseFreeFileTorqueTolerance) << worst.where;
 }
 
 // The high-speed feasibility problem (thesis §2.4) happens on the PUMA's torque case: at speed
