@@ -595,6 +595,109 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
   return bounds;
 }
 
+void ProfileScalingSystem::arrive_or_hold(const path::ParameterState& desired, const filter::State& now,
+                                          const filter::Bounds& bounds, filter::JerkFilter& chosen_filter,
+                                          filter::Sample& sample) const {
+  // Arrival: within kAimGap of u_f, all but at rest, with u_d at rest there, the state steps onto
+  // rest on u_f exactly (with the jerk that takes u'' to 0, within U). The filter's landing leaves
+  // a residual (u'' of 4.4e-3 u/s^2 on a random PUMA 560 spline) about which it then dithers, u
+  // going back and forth by 7e-10. So does a step that lands within kArrivalGap of u_f, all but at
+  // rest: a period earlier than settling there (docs/tss.md#online).
+  const double length = path_->length(), T = filter_.sample_time();
+  const auto arrived = [&](const filter::State& s, double gap) {
+    return std::abs(length - s.x) <= gap * length && std::abs(s.dx) <= rest_speed() &&
+           std::abs(s.ddx) <= 0.5 * jerk_bound(bounds) * T;
+  };
+  if (desired.du == 0 && desired.u >= (1 - kAimGap) * length &&
+      (arrived(now, kAimGap) ||
+       (arrived(chosen_filter.state(), kArrivalGap) && std::abs(now.ddx) <= jerk_bound(bounds) * T))) {
+    chosen_filter.reset({length, 0.0, 0.0});
+    sample = {chosen_filter.state(), -now.ddx / T};
+  } else if (chosen_filter.state().x < now.x && std::abs(now.ddx) <= jerk_bound(bounds) * T) {
+    // A step that would take u back holds it where it is, at rest: the filter keeps u' >= 0 at
+    // the samples only, and landing on rest with u'' at -1.5 u/s^2, u' turned negative within
+    // the period (u back by 7e-8 on a random PUMA 560 spline).
+    chosen_filter.reset({now.x, 0.0, 0.0});
+    sample = {now, -now.ddx / T};
+  }
+}
+
+void ProfileScalingSystem::follow_disturbance(const path::SourceInput& input) {
+  // What the loop commanded over the last period beyond the model of the motion asked.
+  const double last_u = std::clamp(last_state_.x, 0.0, path_->length()), last_du = std::max(last_state_.dx, 0.0);
+  // (bounds_now evaluated there last period.)
+  sample_at(last_u, state_sample_);
+  const PathTorque& last_torque = state_sample_.torque;
+  const CoulombFriction* friction = table_.friction();
+  const double alpha = std::min(1.0, filter_.sample_time() / reserve_.disturbance_time);
+  for (Eigen::Index i = 0; i < disturbance_.size(); ++i) {
+    double model = last_torque.torque(i, last_du, last_state_.ddx);
+    if (friction != nullptr) {
+      model += loop_friction_.active() ? loop_friction_.now(i, held_friction_[i]).torque
+                                       : friction->at(i, state_sample_.point.df[i] * last_du);
+    }
+    // (And the feedback on the plant's lag, which the intervals count by its model.)
+    if (lag_feedback_.active()) model += lag_feedback_.now(i, held_lag_[i]).torque;
+    disturbance_[i] += alpha * (input.previous_torque[i] - model - disturbance_[i]);
+    // The limits move with it only where it leaves the play of +- the reserve: the noise's
+    // feedback, which the reserve covers, then does not move the bounds the filter rides.
+    const double held_before = held_disturbance_[i];
+    held_disturbance_[i] = std::clamp(held_disturbance_[i], disturbance_[i] - reserve_.torque[i],
+                                      disturbance_[i] + reserve_.torque[i]);
+    // Where it will be held a period on if it keeps moving as over the last one, give or take
+    // the largest recent miss of that prediction (decaying over kSurpriseTime).
+    const double miss = std::abs(held_disturbance_[i] - next_disturbance_[i]);
+    surprise_[i] = std::max(miss, surprise_[i] * surprise_decay_);
+    next_disturbance_[i] = 2 * held_disturbance_[i] - held_before;
+  }
+  disturbance_history_[history_next_] = held_disturbance_;
+  history_next_ = (history_next_ + 1) % disturbance_history_.size();
+  history_count_ = std::min(history_count_ + 1, disturbance_history_.size());
+  // A disturbance that takes the torque away from a limit is trusted only once it has held for
+  // kTrustTime: a friction flip that the feedback supplies later than its model says showed as
+  // such a disturbance, which vanished while the TSS used it (puma560-torque2x, joint 1). Toward
+  // a limit at once, away from it only once it has held: the lowest and highest held
+  // disturbance over that time, this period's included.
+  trusted_window_.push(held_disturbance_);
+  // effective_, anticipated_ and the last period's differ in their torque limits only (plan()
+  // made them equal; the narrowing moves nothing else, and writes them whole): the last
+  // period's torque limits are swapped out, not the whole limits copied.
+  effective_.torque_min.swap(last_effective_.torque_min);
+  effective_.torque_max.swap(last_effective_.torque_max);
+  narrow_torque_limits(trusted_window_.low(), trusted_window_.high(), reserve_.torque, effective_);
+  if (!same_bits(effective_.torque_min, last_effective_.torque_min) ||
+      !same_bits(effective_.torque_max, last_effective_.torque_max)) {
+    ++effective_version_;
+  }
+  // The friction the feedback supplies, a period on: the friction at the last state's joint
+  // velocities acted over it; and its answer to the lag of the step taken.
+  if (loop_friction_.active()) loop_friction_.step(held_friction_);
+  if (lag_feedback_.active()) lag_feedback_.step(held_lag_);
+  anticipated_.torque_min.swap(last_anticipated_.torque_min);
+  anticipated_.torque_max.swap(last_anticipated_.torque_max);
+  anticipated_held_back_ = reserve_.torque + surprise_;
+  anticipated_low_ = trusted_window_.low().cwiseMin(next_disturbance_);
+  anticipated_high_ = trusted_window_.high().cwiseMax(next_disturbance_);
+  narrow_torque_limits(anticipated_low_, anticipated_high_, anticipated_held_back_, anticipated_);
+  // The profile assumed the disturbance of when it was made, for the rest of the path: made
+  // again once it has stayed kReplanShare of a torque limit away from that for kTrustTime
+  // (the intervals at the state follow it meanwhile; re-made on every move, a friction flip's
+  // lag on each joint reversal re-made it 49 times on puma560-cyclic).
+  // At most once per kReplanInterval, which bounds its cost on average.
+  const JointLimits& in_force = *limits_in_force_;
+  for (Eigen::Index i = 0; i < disturbance_.size() && input.t >= last_plan_time_ + kReplanInterval; ++i) {
+    // (And by more than the feedback reserve: the low-passed noise alone does not re-make it.)
+    const double scale = std::max(std::abs(in_force.torque_min[i]), std::abs(in_force.torque_max[i]));
+    const double moved = std::max(trusted_window_.low()[i] - planned_disturbance_[i],
+                                  planned_disturbance_[i] - trusted_window_.high()[i]);
+    if (moved > std::max(kReplanShare * scale, reserve_.torque[i])) {
+      plan();
+      last_plan_time_ = input.t;
+      break;
+    }
+  }
+}
+
 path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   const JointLimits& limits = limits_.at(input.t);
   if (&limits != limits_in_force_) {
@@ -602,81 +705,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     recovering_ = true;
   }
   const filter::State now = filter_.state();
-  if (input.t > 0) {
-    // What the loop commanded over the last period beyond the model of the motion asked.
-    const double last_u = std::clamp(last_state_.x, 0.0, path_->length()), last_du = std::max(last_state_.dx, 0.0);
-    // (bounds_now evaluated there last period.)
-    sample_at(last_u, state_sample_);
-    const PathTorque& last_torque = state_sample_.torque;
-    const CoulombFriction* friction = table_.friction();
-    const double alpha = std::min(1.0, filter_.sample_time() / reserve_.disturbance_time);
-    for (Eigen::Index i = 0; i < disturbance_.size(); ++i) {
-      double model = last_torque.torque(i, last_du, last_state_.ddx);
-      if (friction != nullptr) {
-        model += loop_friction_.active() ? loop_friction_.now(i, held_friction_[i]).torque
-                                         : friction->at(i, state_sample_.point.df[i] * last_du);
-      }
-      // (And the feedback on the plant's lag, which the intervals count by its model.)
-      if (lag_feedback_.active()) model += lag_feedback_.now(i, held_lag_[i]).torque;
-      disturbance_[i] += alpha * (input.previous_torque[i] - model - disturbance_[i]);
-      // The limits move with it only where it leaves the play of +- the reserve: the noise's
-      // feedback, which the reserve covers, then does not move the bounds the filter rides.
-      const double held_before = held_disturbance_[i];
-      held_disturbance_[i] = std::clamp(held_disturbance_[i], disturbance_[i] - reserve_.torque[i],
-                                        disturbance_[i] + reserve_.torque[i]);
-      // Where it will be held a period on if it keeps moving as over the last one, give or take
-      // the largest recent miss of that prediction (decaying over kSurpriseTime).
-      const double miss = std::abs(held_disturbance_[i] - next_disturbance_[i]);
-      surprise_[i] = std::max(miss, surprise_[i] * surprise_decay_);
-      next_disturbance_[i] = 2 * held_disturbance_[i] - held_before;
-    }
-    disturbance_history_[history_next_] = held_disturbance_;
-    history_next_ = (history_next_ + 1) % disturbance_history_.size();
-    history_count_ = std::min(history_count_ + 1, disturbance_history_.size());
-    // A disturbance that takes the torque away from a limit is trusted only once it has held for
-    // kTrustTime: a friction flip that the feedback supplies later than its model says showed as
-    // such a disturbance, which vanished while the TSS used it (puma560-torque2x, joint 1). Toward
-    // a limit at once, away from it only once it has held: the lowest and highest held
-    // disturbance over that time, this period's included.
-    trusted_window_.push(held_disturbance_);
-    // effective_, anticipated_ and the last period's differ in their torque limits only (plan()
-    // made them equal; the narrowing moves nothing else, and writes them whole): the last
-    // period's torque limits are swapped out, not the whole limits copied.
-    effective_.torque_min.swap(last_effective_.torque_min);
-    effective_.torque_max.swap(last_effective_.torque_max);
-    narrow_torque_limits(trusted_window_.low(), trusted_window_.high(), reserve_.torque, effective_);
-    if (!same_bits(effective_.torque_min, last_effective_.torque_min) ||
-        !same_bits(effective_.torque_max, last_effective_.torque_max)) {
-      ++effective_version_;
-    }
-    // The friction the feedback supplies, a period on: the friction at the last state's joint
-    // velocities acted over it; and its answer to the lag of the step taken.
-    if (loop_friction_.active()) loop_friction_.step(held_friction_);
-    if (lag_feedback_.active()) lag_feedback_.step(held_lag_);
-    anticipated_.torque_min.swap(last_anticipated_.torque_min);
-    anticipated_.torque_max.swap(last_anticipated_.torque_max);
-    anticipated_held_back_ = reserve_.torque + surprise_;
-    anticipated_low_ = trusted_window_.low().cwiseMin(next_disturbance_);
-    anticipated_high_ = trusted_window_.high().cwiseMax(next_disturbance_);
-    narrow_torque_limits(anticipated_low_, anticipated_high_, anticipated_held_back_, anticipated_);
-    // The profile assumed the disturbance of when it was made, for the rest of the path: made
-    // again once it has stayed kReplanShare of a torque limit away from that for kTrustTime
-    // (the intervals at the state follow it meanwhile; re-made on every move, a friction flip's
-    // lag on each joint reversal re-made it 49 times on puma560-cyclic).
-    // At most once per kReplanInterval, which bounds its cost on average.
-    const JointLimits& in_force = *limits_in_force_;
-    for (Eigen::Index i = 0; i < disturbance_.size() && input.t >= last_plan_time_ + kReplanInterval; ++i) {
-      // (And by more than the feedback reserve: the low-passed noise alone does not re-make it.)
-      const double scale = std::max(std::abs(in_force.torque_min[i]), std::abs(in_force.torque_max[i]));
-      const double moved = std::max(trusted_window_.low()[i] - planned_disturbance_[i],
-                                    planned_disturbance_[i] - trusted_window_.high()[i]);
-      if (moved > std::max(kReplanShare * scale, reserve_.torque[i])) {
-        plan();
-        last_plan_time_ = input.t;
-        break;
-      }
-    }
-  }
+  if (input.t > 0) follow_disturbance(input);
   last_state_ = now;
   // (The intervals at the last state were the estimator's fallback where none was feasible.)
   constexpr BoundsStatus kInfeasible = BoundsStatus::acceleration_infeasible | BoundsStatus::jerk_infeasible;
@@ -845,28 +874,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     }
     ++attempt;
   }
-  // Arrival: within kAimGap of u_f, all but at rest, with u_d at rest there, the state steps onto
-  // rest on u_f exactly (with the jerk that takes u'' to 0, within U). The filter's landing leaves
-  // a residual (u'' of 4.4e-3 u/s^2 on a random PUMA 560 spline) about which it then dithers, u
-  // going back and forth by 7e-10. So does a step that lands within kArrivalGap of u_f, all but at
-  // rest: a period earlier than settling there (docs/tss.md#online).
-  const double length = path_->length(), T = filter_.sample_time();
-  const auto arrived = [&](const filter::State& s, double gap) {
-    return std::abs(length - s.x) <= gap * length && std::abs(s.dx) <= rest_speed() &&
-           std::abs(s.ddx) <= 0.5 * jerk_bound(bounds) * T;
-  };
-  if (input.desired.du == 0 && input.desired.u >= (1 - kAimGap) * length &&
-      (arrived(now, kAimGap) ||
-       (arrived(chosen_filter.state(), kArrivalGap) && std::abs(now.ddx) <= jerk_bound(bounds) * T))) {
-    chosen_filter.reset({length, 0.0, 0.0});
-    sample = {chosen_filter.state(), -now.ddx / T};
-  } else if (chosen_filter.state().x < now.x && std::abs(now.ddx) <= jerk_bound(bounds) * T) {
-    // A step that would take u back holds it where it is, at rest: the filter keeps u' >= 0 at
-    // the samples only, and landing on rest with u'' at -1.5 u/s^2, u' turned negative within
-    // the period (u back by 7e-8 on a random PUMA 560 spline).
-    chosen_filter.reset({now.x, 0.0, 0.0});
-    sample = {now, -now.ddx / T};
-  }
+  arrive_or_hold(input.desired, now, bounds, chosen_filter, sample);
   aimed_behind_ = aimed_behind;
   held_lag_ = lag_a_ * (0.5 * (chosen_filter.state().ddx - sample.state.ddx));  // the step taken
   filter_ = chosen_filter;

@@ -130,6 +130,14 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // R+ the velocity bound (the high-speed cap is in the profile).
   BoundsEstimate bounds_at(const filter::State& state, const JointLimits& limits, BoundsEstimator::SpeedCap cap,
                            PathSample& into, FeedbackAt feedback);
+  // The measured torque disturbance of the last period (the commanded torque less the model's),
+  // the torque limits it narrows (effective_, anticipated_), and the profile made again where it
+  // has moved (docs/tss.md#feedback-reserve).
+  void follow_disturbance(const path::SourceInput& input);
+  // Arrival on u_f and no step back: replaces the chosen step (chosen_filter, sample) where it
+  // lands all but at rest on u_f, or would take u back (docs/tss.md#online).
+  void arrive_or_hold(const path::ParameterState& desired, const filter::State& now, const filter::Bounds& bounds,
+                      filter::JerkFilter& chosen_filter, filter::Sample& sample) const;
   // Step 1 at the filter's current state: bounds_at (kept in at_state_), with S+ also where u''
   // would be back at zero; and the target speed there.
   filter::Bounds bounds_now(const filter::State& now);
