@@ -422,7 +422,12 @@ filter::Reference ProfileScalingSystem::speed_reference(const filter::State& now
   // wide: narrower at low speed, the target's curving left it every few samples (planar2-torque's
   // stop onto u_f; planar2-recovery 19.5 -> 11.6 sign changes per second).
   const double speed_band = kBand * std::max(target_speed_, kBandFloorSpeed);
-  const double acceleration_band = kBand * 10 * (bounds.ddx_max - bounds.ddx_min) / 2;
+  // (At least kBandJerkTimes tau |u_target'''|: the steering follows the target's acceleration with
+  // a lag of about that where the target's jerk changes, at the nodes; where the band was narrower,
+  // near the end of the stop onto u_f, the state left it and landed back twice a node:
+  // planar2-torque2x 25.6 -> 20.2 sign changes per second, docs/tss.md#online.)
+  const double acceleration_band =
+      std::max(kBand * 10 * (bounds.ddx_max - bounds.ddx_min) / 2, kBandJerkTimes * kBandSteerTime * std::abs(dddr));
   // (Below the target only: the target is the most the path allows.)
   // (Only where the band lies above rest: below, its middle is a speed that R- = 0 forbids.) The
   // steering carries the target's own jerk: without it, it lagged the target's curving by

@@ -255,8 +255,10 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // predict exactly: the next state's own move with the narrowed jerk, the disturbance's curvature.
   static constexpr double kAnticipationMargin = 1e-9;
   filter::Bounds at_state_;  // bounds_at the current state, reported with the sample
-  // The speed reference's band: this share of the target speed, ten times it of S's half-width.
+  // The speed reference's band: this share of the target speed, ten times it of S's half-width,
+  // and in u'' at least kBandJerkTimes kBandSteerTime times the target's jerk.
   static constexpr double kBand = 0.002;
+  static constexpr double kBandJerkTimes = 4;
   static constexpr double kBandFloorSpeed = 1.0;  // [u/s]: below it, the band is kBand of it
   // Within it, the time constant of the jerk that steers the state [s], and the share of U+ below
   // which that jerk is 0.

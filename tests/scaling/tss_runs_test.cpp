@@ -222,7 +222,7 @@ std::vector<std::filesystem::path> scaled_scenario_files() {
 // third arm included), the sensor's noise and quantisation set to 0 (the Kalman filter kept as
 // the scenario tunes it), the controller's model the plant's (mass_scale 1), the profile method.
 // The IDC's feedback on the plant's lag behind each fast change of u'' is modelled
-// (docs/tss.md#the-plants-lag; 7.7e-3 on iiwa7-torque4x before). Not met yet: 1.19e-3 measured on
+// (docs/tss.md#the-plants-lag; 7.7e-3 on iiwa7-torque4x before). Not met yet: 1.22e-3 measured on
 // puma560-torque2x, joint 1 where it reverses and stiction holds it
 // (docs/tss.md#what-holds-and-what-does-not). Asserted as measured, so that it does not grow.
 constexpr double kNoiseFreeTorqueTolerance = 0.0015;
@@ -252,7 +252,7 @@ TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
 // so the Kalman filter is tuned for no noise: its measurement variance is 0 and it follows the
 // measured positions). u never passes u_d or u_f by more than 1e-9 of u_f and lands on u_f
 // (before, on puma560-torque2x and -torque4x the landing onto rest ran 3.8e-7 past u_f for good).
-// The torque excess is printed and asserted as measured, so that it does not grow: 9.97e-3 of the
+// The torque excess is printed and asserted as measured, so that it does not grow: 1.00e-2 of the
 // limit on puma560-torque2x (joint 1, where u'' swings up at 3500 u/s^3; the TSS issue's target is
 // 1e-3), docs/tss.md#what-holds-and-what-does-not.
 constexpr double kNoiseFreeFileTorqueTolerance = 0.011;
