@@ -42,7 +42,7 @@ constexpr double kLeadTolerance = 0.05;
 constexpr double kBackwardSpeedTolerance = 0.05;
 // |u - u_d| for a feasible time law: the look-ahead caps are slightly conservative (reactive:
 // measured 1.3e-5 and 1.6e-6); the profile method's speed targets more so, as measured: 7.8e-4 on
-// planar2-line, 0.0086 on puma560-spline (docs/tss.md#what-holds-and-what-does-not).
+// planar2-line, 0.0084 on puma560-spline (docs/tss.md#what-holds-and-what-does-not).
 constexpr double kFeasibleGap[2] = {5e-5, 0.01};
 
 // The scenario with its TSS's method set: the tests name the method whose figures they assert.
