@@ -30,6 +30,10 @@ bool inside(const filter::State& s, const filter::Bounds& b) {
   return s.dx >= b.dx_min && s.dx <= b.dx_max && s.ddx >= b.ddx_min && s.ddx <= b.ddx_max;
 }
 
+// What a speed relative to a reference still gains while the relative acceleration a is brought to
+// zero at the jerk j: a |a| / (2 j) [u/s].
+double gain_while_levelling(double relative_ddu, double jerk) { return relative_ddu * std::abs(relative_ddu) / (2 * jerk); }
+
 // Whether even the fastest stop within b from s ends more than `tolerance` past `end` [u].
 bool stops_past(const filter::State& s, const filter::Bounds& b, double end, double tolerance, double T) {
   if (!(s.dx > 0 && b.ddx_min < 0 && b.ddx_max > 0 && b.dddx_min < 0 && b.dddx_max > 0)) return false;
@@ -470,7 +474,7 @@ double ProfileScalingSystem::pass_of_desired(const filter::JerkFilter& stepped, 
   const double relative_ddu = s.ddx - desired.ddu;
   const double relative_du = s.dx - desired.du;
   const double speed_change =
-      std::max(std::abs(relative_du), std::abs(relative_du + relative_ddu * std::abs(relative_ddu) / (2 * jerk)));
+      std::max(std::abs(relative_du), std::abs(relative_du + gain_while_levelling(relative_ddu, jerk)));
   const double room = desired.ddu - braking.ddx_min;
   const double change_time = room <= 0 ? std::numeric_limits<double>::infinity()
                              : speed_change >= room * room / jerk ? room / jerk + speed_change / room
@@ -754,7 +758,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   double desired_ddu_min = bounds.ddx_min;
   const double du = std::max(now.dx, 0.0);
   const double relative_ddu = std::max(0.0, now.ddx - input.desired.ddu);
-  const double closing = du + relative_ddu * relative_ddu / (2 * jerk_bound(bounds)) - input.desired.du;
+  const double closing = du + gain_while_levelling(relative_ddu, jerk_bound(bounds)) - input.desired.du;
   double decel = -bounds.ddx_min, brake_end_time = 0;
   for (int pass = 0; pass < kBrakeEndPasses && closing > 0; ++pass) {
     brake_end_time = catch_up_time(input.desired.u - now.x, closing, input.desired.ddu, decel);
