@@ -867,7 +867,16 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     if (recovering_ || attempt == kAnticipationSteps) break;
     const filter::State& then = chosen_filter.state();
     next_lag_ = lag_a_ * (0.5 * (then.ddx - now.ddx));
-    const filter::Bounds there = bounds_at(then, anticipated_, kBoundsOnly, next_state_sample_, FeedbackAt::next).bounds;
+    BoundsEstimate ahead = bounds_at(then, anticipated_, kBoundsOnly, next_state_sample_, FeedbackAt::next);
+    // Where the anticipation (its disturbance, the feedback a period on) leaves no admissible
+    // u'' there, the step still lands inside the intervals as the next sample will report them:
+    // inside the estimator's fallback instead, u'' ran below the S- reported a period later on a
+    // random iiwa 7 spline whose path cannot be held at rest (by 0.012 u/s^2 as S- rose to 0).
+    if (has(ahead.status, kInfeasible)) {
+      const BoundsEstimate reported = bounds_at(then, effective_, kBoundsOnly, next_state_sample_, FeedbackAt::now);
+      if (!has(reported.status, kInfeasible)) ahead = reported;
+    }
+    const filter::Bounds& there = ahead.bounds;
     if (inside(then, there)) break;
     // Each narrowing aims at the landing whose own intervals hold it (a fixed point: the bound
     // there moves with where the state lands), solved by secants through the attempts so far.
