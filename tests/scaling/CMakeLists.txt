@@ -26,7 +26,7 @@ gtest_discover_tests(tss_scaling_loop_tests)
 
 # The TSS in the closed loop on both simulated arms, every sample of every scenario pair.
 add_executable(tss_scaling_run_tests tss_runs_test.cpp)
-target_link_libraries(tss_scaling_run_tests PRIVATE tss_simulation tss_runner GTest::gtest_main)
+target_link_libraries(tss_scaling_run_tests PRIVATE tss_simulation tss_runner tss_test_scenario_files GTest::gtest_main)
 target_compile_definitions(tss_scaling_run_tests PRIVATE TSS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tss_scaling_run_tests PROPERTIES TIMEOUT 300)
 

@@ -20,6 +20,7 @@
 #include "scenario/yaml_map.hpp"
 #include "simulation/manipulator_run.hpp"
 #include "simulation/trajectory_scaling.hpp"
+#include "support/scenario_files.hpp"
 
 namespace tss::scaling {
 namespace {
@@ -206,17 +207,6 @@ struct WorstRun {
   }
 };
 
-// Every scaled scenario of the directory (harder pairs and the third arm included), sorted.
-std::vector<std::filesystem::path> scaled_scenario_files() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(TSS_SOURCE_DIR "/scenarios/manipulator")) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 12 && name.compare(name.size() - 12, 12, "-scaled.yaml") == 0) files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 // The TSS issue asks the torque and torque rate to hold within 1e-3 of their limits with the
 // exact model and no sensor noise. Every scaled scenario of the directory (harder pairs and the
 // third arm included), the sensor's noise and quantisation set to 0 (the Kalman filter kept as
@@ -228,7 +218,7 @@ std::vector<std::filesystem::path> scaled_scenario_files() {
 constexpr double kNoiseFreeTorqueTolerance = 0.0015;
 
 TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
-  const std::vector<std::filesystem::path> files = scaled_scenario_files();
+  const std::vector<std::filesystem::path> files = testing::scaled_scenario_files();
   ASSERT_GE(files.size(), 20u);
   WorstRun worst;
   for (const auto& file : files) {
@@ -258,7 +248,7 @@ TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
 constexpr double kNoiseFreeFileTorqueTolerance = 0.011;
 
 TEST(Scaling, ProfileMethodWithoutNoiseInTheFileStopsOnTheEnd) {
-  const std::vector<std::filesystem::path> files = scaled_scenario_files();
+  const std::vector<std::filesystem::path> files = testing::scaled_scenario_files();
   ASSERT_GE(files.size(), 20u);
   WorstRun worst;
   for (const auto& file : files) {

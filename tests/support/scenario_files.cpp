@@ -2,6 +2,7 @@
 
 #include "support/scenario_files.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -15,6 +16,16 @@ std::filesystem::path source_dir() { return TSS_SOURCE_DIR; }
 
 std::filesystem::path model_path(const std::string& name) {
   return source_dir() / "models" / (name + ".xml");
+}
+
+std::vector<std::filesystem::path> scaled_scenario_files() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(source_dir() / "scenarios/manipulator")) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 12 && name.compare(name.size() - 12, 12, "-scaled.yaml") == 0) files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 std::string planar2_yaml(const Planar2Options& o) {

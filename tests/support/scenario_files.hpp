@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "io/input_error.hpp"
 #include "scenario/manipulator_scenario.hpp"
@@ -12,6 +13,8 @@ namespace tss::testing {
 
 std::filesystem::path source_dir();
 std::filesystem::path model_path(const std::string& name);  // models/<name>.xml
+// Every scaled scenario of scenarios/manipulator (*-scaled.yaml), sorted.
+std::vector<std::filesystem::path> scaled_scenario_files();
 
 // A planar2 scenario (line path, quintic law) as YAML text; the options switch parts of it.
 struct Planar2Options {
