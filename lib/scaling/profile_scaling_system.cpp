@@ -99,6 +99,10 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
       (reserve_.torque_rate.array() < 0).any()) {
     throw std::invalid_argument("ProfileScalingSystem: the reserve needs one entry >= 0 per joint");
   }
+  if (reserve_.play.size() == 0) reserve_.play = reserve_.torque;
+  if (reserve_.play.size() != n || (reserve_.play.array() < 0).any()) {
+    throw std::invalid_argument("ProfileScalingSystem: the reserve's play needs none or one entry >= 0 per joint");
+  }
   if (settings.look_ahead_points < 1) throw std::invalid_argument("ProfileScalingSystem: look_ahead_points < 1");
   torque_.resize(n);
   disturbance_.setZero(n);
@@ -648,11 +652,12 @@ void ProfileScalingSystem::follow_disturbance(const path::SourceInput& input) {
     // (And the feedback on the plant's lag, which the intervals count by its model.)
     if (lag_feedback_.active()) model += lag_feedback_.now(i, held_lag_[i]).torque;
     disturbance_[i] += alpha * (input.previous_torque[i] - model - disturbance_[i]);
-    // The limits move with it only where it leaves the play of +- the reserve: the noise's
-    // feedback, which the reserve covers, then does not move the bounds the filter rides.
+    // The limits move with it only where it leaves the play of +- the noise's low-passed share:
+    // the noise's feedback, which the reserve covers, then does not move the bounds the filter
+    // rides.
     const double held_before = held_disturbance_[i];
-    held_disturbance_[i] = std::clamp(held_disturbance_[i], disturbance_[i] - reserve_.torque[i],
-                                      disturbance_[i] + reserve_.torque[i]);
+    held_disturbance_[i] = std::clamp(held_disturbance_[i], disturbance_[i] - reserve_.play[i],
+                                      disturbance_[i] + reserve_.play[i]);
     // Where it will be held a period on if it keeps moving as over the last one, give or take
     // the largest recent miss of that prediction (decaying over kSurpriseTime).
     const double miss = std::abs(held_disturbance_[i] - next_disturbance_[i]);
@@ -695,11 +700,11 @@ void ProfileScalingSystem::follow_disturbance(const path::SourceInput& input) {
   // At most once per kReplanInterval, which bounds its cost on average.
   const JointLimits& in_force = *limits_in_force_;
   for (Eigen::Index i = 0; i < disturbance_.size() && input.t >= last_plan_time_ + kReplanInterval; ++i) {
-    // (And by more than the feedback reserve: the low-passed noise alone does not re-make it.)
+    // (And by more than the play: the low-passed noise alone does not re-make it.)
     const double scale = std::max(std::abs(in_force.torque_min[i]), std::abs(in_force.torque_max[i]));
     const double moved = std::max(trusted_window_.low()[i] - planned_disturbance_[i],
                                   planned_disturbance_[i] - trusted_window_.high()[i]);
-    if (moved > std::max(kReplanShare * scale, reserve_.torque[i])) {
+    if (moved > std::max(kReplanShare * scale, reserve_.play[i])) {
       plan();
       last_plan_time_ = input.t;
       break;

@@ -47,6 +47,7 @@
 #include "scaling/feedback_response.hpp"
 #include "scaling/joint_limits.hpp"
 #include "scaling/limit_schedule.hpp"
+#include "scaling/feedback_reserve.hpp"
 #include "scaling/path_dynamics.hpp"
 #include "scaling/scaling_settings.hpp"
 #include "scaling/sliding_extremes.hpp"
@@ -54,15 +55,6 @@
 #include "scaling/torque_model.hpp"
 
 namespace tss::scaling {
-
-// What the controller's feedback may add to the modelled torque, per joint: held back from the
-// torque [N m] and torque-rate [N m/s] limits. The slow part of what the loop adds to the model
-// (friction, model error) is measured online instead: the commanded torque less the model's
-// torque of the commanded motion, low-passed with the time constant `disturbance_time` [s].
-struct FeedbackReserve {
-  Eigen::VectorXd torque, torque_rate;
-  double disturbance_time = 0.003;
-};
 
 class ProfileScalingSystem final : public path::ParameterSource {
  public:
@@ -157,7 +149,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
 
   std::shared_ptr<const path::Path> path_;
   LimitSchedule limits_;
-  FeedbackReserve reserve_;
+  FeedbackReserve reserve_;  // its play never empty
   ScalingSettings settings_;
   PathDynamicsTable table_;
   SpeedProfile profile_;
@@ -269,8 +261,8 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // The torque the loop commanded beyond the model of the commanded motion (friction, model
   // error, the slow part of the feedback), low-passed so that the noise is not followed [N m].
   Eigen::VectorXd disturbance_;
-  // What narrows the torque limits: disturbance_ seen through a play of +- the feedback reserve
-  // (moved only by what the reserve does not cover) [N m].
+  // What narrows the torque limits: disturbance_ seen through a play of +- the reserve's play
+  // (moved only by what the low-passed noise does not explain) [N m].
   Eigen::VectorXd held_disturbance_;
   Eigen::VectorXd planned_disturbance_;  // held_disturbance_ when the profile was made
   // held_disturbance_ a period on, if it moves as over the last period [N m].

@@ -7,6 +7,7 @@
 #include "estimation/joint_state_estimator.hpp"
 #include "io/number_text.hpp"
 #include "sensor/position_sensor.hpp"
+#include "simulation/controller_dynamics.hpp"
 
 namespace tss::simulation {
 
@@ -101,8 +102,12 @@ FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& s, int
   const Eigen::VectorXd& kp = controller.kp();
   const Eigen::VectorXd& kd = controller.kd();
 
-  FeedbackShare share{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+  FeedbackShare share{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n),
+                      Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n), s.initial};
   const double T = s.header.sample_time;
+  // The share low-passed as the profile TSS low-passes its measured disturbance.
+  const double alpha = std::min(1.0, T / scaling::FeedbackReserve{}.disturbance_time);
+  Eigen::VectorXd low_passed = Eigen::VectorXd::Zero(n);
   for (int k = 0; k < samples; ++k) {
     sensor.measure(s.initial, measured);
     estimator.update(measured, command);
@@ -116,13 +121,30 @@ FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& s, int
           model.velocity_square * velocity_product.reshaped();
     tau = tau.cwiseMax(controller.torque_min()).cwiseMin(controller.torque_max());
     share.torque = share.torque.cwiseMax((tau - holding).cwiseAbs());
+    low_passed += alpha * (tau - holding - low_passed);
+    share.low_passed = share.low_passed.cwiseMax(low_passed.cwiseAbs());
+    share.high_passed = share.high_passed.cwiseMax((tau - holding - low_passed).cwiseAbs());
+    share.acceleration = share.acceleration.cwiseMax(command.cwiseAbs());
     share.torque_rate = share.torque_rate.cwiseMax(((tau - previous) / T).cwiseAbs());
     previous = tau;
   }
   return share;
 }
 
-FeedbackShare feedback_reserve(const FeedbackShare& share) { return {1.2 * share.torque, 1.2 * share.torque_rate}; }
+scaling::FeedbackReserve feedback_reserve(const scenario::ManipulatorScenario& s, const FeedbackShare& share) {
+  ControllerDynamics model(*s.model, s.controller);
+  const Eigen::VectorXd scale =
+      scaling::noise_scale_along_path(*s.path, model, share.acceleration, share.configuration);
+  // The torque held back covers the play by which the measured disturbance may trail the
+  // low-passed noise and the noise beyond it: with the play as wide as the reserve, a disturbance
+  // rising toward a limit left no margin for the noise (puma560-torque2x,
+  // docs/tss.md#feedback-reserve).
+  scaling::FeedbackReserve reserve;
+  reserve.torque = 1.2 * (share.low_passed + share.high_passed).cwiseProduct(scale);
+  reserve.torque_rate = 1.2 * share.torque_rate;
+  reserve.play = 1.2 * share.low_passed.cwiseProduct(scale);
+  return reserve;
+}
 
 std::vector<std::string> feedback_share_notes(const scenario::ManipulatorScenario& s, const FeedbackShare& share) {
   const scaling::JointLimits& limits = s.limits.at(0);

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "scaling/feedback_reserve.hpp"
 #include "scenario/manipulator_scenario.hpp"
 #include "sensor/sensor_settings.hpp"
 
@@ -24,6 +25,13 @@ namespace tss::simulation {
 struct FeedbackShare {
   Eigen::VectorXd torque;       // [N m]
   Eigen::VectorXd torque_rate;  // [N m/s]
+  // The torque's share split as the profile TSS sees it: low-passed as its measured disturbance
+  // is (scaling::FeedbackReserve::disturbance_time), and what that leaves [N m].
+  Eigen::VectorXd low_passed, high_passed;
+  // The feedback's acceleration command K_P e + K_D e' per joint [rad/s^2 or m/s^2], which
+  // M(q) turns into the torque share: the share elsewhere on the path scales with M there.
+  Eigen::VectorXd acceleration;
+  Eigen::VectorXd configuration;  // q where it was measured (the scenario's initial)
 };
 
 FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& scenario, int samples = 2000);
@@ -31,9 +39,12 @@ FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& scenar
 // The scenario's sensor with the seed of its own that the measurement uses.
 sensor::SensorSettings feedback_share_sensor(const scenario::ManipulatorScenario& scenario);
 
-// What the profile TSS holds back for the feedback: the share with a fifth more, for the longer
-// run (its largest value over 2000 samples is about 3.5 standard deviations).
-FeedbackShare feedback_reserve(const FeedbackShare& share);
+// What the profile TSS holds back for the feedback on the scenario's path: the share with a
+// fifth more, for the longer run (its largest value over 2000 samples is about 3.5 standard
+// deviations); as torque, the low-passed and the high-passed share together, as play the
+// low-passed share, both scaled to where on the path M(q) makes the share largest
+// (scaling::noise_scale_along_path on the controller's model; docs/tss.md#feedback-reserve).
+scaling::FeedbackReserve feedback_reserve(const scenario::ManipulatorScenario& scenario, const FeedbackShare& share);
 
 // One line per joint where that share alone already exceeds a limit in force at t = 0 (half the
 // torque range, or the smaller torque-rate bound): no TSS can hold that limit with this noise and

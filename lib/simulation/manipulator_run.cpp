@@ -85,7 +85,7 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   if (!scenario.model_note.empty()) summary.notes.push_back(scenario.model_note);
   for (std::string& note : feedback_share_notes(scenario, share)) summary.notes.push_back(std::move(note));
   // The reserve is held back only by a scaled run; the time law alone holds nothing back.
-  const Eigen::VectorXd reserve = scenario.scaling ? feedback_reserve(share).torque : Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd reserve = scenario.scaling ? feedback_reserve(scenario, share).torque : Eigen::VectorXd::Zero(n);
   for (std::string& note : holding_torque_notes(scenario, reserve)) summary.notes.push_back(std::move(note));
 
   ClosedLoop loop(scenario, std::move(source));

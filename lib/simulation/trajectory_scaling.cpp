@@ -10,11 +10,9 @@ namespace tss::simulation {
 
 std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& s,
                                                                     const FeedbackShare& share) {
-  const FeedbackShare held_back = feedback_reserve(share);
-  scaling::FeedbackReserve reserve{held_back.torque, held_back.torque_rate};
   simulation::ControllerDynamics dynamics(*s.model, s.controller);
   // The TSS's own copy of the schedule, checked when the scenario was read.
-  return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, s.limits, std::move(reserve),
+  return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, s.limits, feedback_reserve(s, share),
                                                          s.header.sample_time, s.scaling_settings);
 }
 

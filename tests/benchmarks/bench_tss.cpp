@@ -118,8 +118,8 @@ void tss_start_part(benchmark::State& state, const char* scenario_name, int inte
   auto s = tss::scenario::read_manipulator_scenario(tss::scenario::load_yaml_file(file), file);
   s.scaling_settings.method = tss::scaling::ScalingMethod::profile;
   s.scaling_settings.profile_intervals = intervals;
-  const tss::simulation::FeedbackShare held_back =
-      tss::simulation::feedback_reserve(tss::simulation::measure_feedback_share(s));
+  const tss::scaling::FeedbackReserve reserve =
+      tss::simulation::feedback_reserve(s, tss::simulation::measure_feedback_share(s));
   tss::simulation::ControllerDynamics dynamics(*s.model, s.controller);
   for (auto _ : state) {
     switch (part) {
@@ -134,8 +134,7 @@ void tss_start_part(benchmark::State& state, const char* scenario_name, int inte
         break;
       case StartPart::profile_system:
         benchmark::DoNotOptimize(tss::scaling::ProfileScalingSystem(
-            s.path, dynamics, s.limits, {held_back.torque, held_back.torque_rate}, s.header.sample_time,
-            s.scaling_settings));
+            s.path, dynamics, s.limits, reserve, s.header.sample_time, s.scaling_settings));
         break;
     }
   }

@@ -45,9 +45,10 @@ class Loop {
     ScalingSettings settings;  // the scenario defaults (README, scaling_options)
     settings.method = ScalingMethod::profile;
     settings.bounds = {100, 1000, 1e5, 1, 10};
-    tss_ = std::make_unique<ProfileScalingSystem>(
-        path, arm, schedule, FeedbackReserve{Eigen::VectorXd::Constant(2, kReserve), Eigen::VectorXd::Constant(2, 50.0)},
-        kT, settings);
+    FeedbackReserve reserve;  // its play the reserve itself
+    reserve.torque = Eigen::VectorXd::Constant(2, kReserve);
+    reserve.torque_rate = Eigen::VectorXd::Constant(2, 50.0);
+    tss_ = std::make_unique<ProfileScalingSystem>(path, arm, schedule, reserve, kT, settings);
     path_->evaluate(0, point_);
     arm_.inverse_dynamics(point_.f, zero_, zero_, torque_);
   }

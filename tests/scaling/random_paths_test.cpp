@@ -8,7 +8,7 @@
 // (simulation/uniform_slowdown.hpp; it must not have finished within the run either), kinematic limits
 // within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured), no sample outside the
 // reported bounds (2.11) that the TSS did not declare (the TSS issue's target), u never more than
-// 1e-9 of u_f ahead of u_d (the TSS issue's target; 5.1e-10 measured, 1.9e-9, 1.7e-9 and 4.1e-11
+// 1e-9 of u_f ahead of u_d (the TSS issue's target; 5.5e-10 measured, 1.9e-9, 1.7e-9 and 4.3e-9
 // on planar2, PUMA 560 and iiwa 7 in u). Torque excess and the jerk's sign changes are printed.
 
 #include <algorithm>

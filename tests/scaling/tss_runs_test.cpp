@@ -207,6 +207,24 @@ struct WorstRun {
   }
 };
 
+// The TSS issue asks the commanded torque and torque rate to hold within 1 % of their limits with
+// the scenario's noise and model error: every scaled scenario of the directory as it is, the
+// profile method. 0 measured on all 20 (0.024 before the reserve covered the disturbance's play
+// and the noise beyond it, docs/tss.md#feedback-reserve).
+TEST(Scaling, ProfileMethodHoldsTheTorqueWithNoise) {
+  const std::vector<std::filesystem::path> files = testing::scaled_scenario_files();
+  ASSERT_GE(files.size(), 20u);
+  WorstRun worst;
+  for (const auto& file : files) {
+    auto s = load(file, ScalingMethod::profile);
+    const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
+    worst.take(judge(s, run.trace, 1.0, 0, 0), s.header.name);
+  }
+  std::printf("largest torque or torque-rate excess with noise: %.3g (%s); the issue's target 0.01\n", worst.excess,
+              worst.where.c_str());
+  EXPECT_LE(worst.excess, 0.01) << worst.where;
+}
+
 // The TSS issue asks the torque and torque rate to hold within 1e-3 of their limits with the
 // exact model and no sensor noise. Every scaled scenario of the directory (harder pairs and the
 // third arm included), the sensor's noise and quantisation set to 0 (the Kalman filter kept as
