@@ -828,8 +828,20 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     // when its jerk is >= 0, which is short of where it stops). While u may brake no harder than
     // u_d, u_d - u is concave in time, so u stays behind u_d if it stays behind that stop: the
     // candidate is rest there.
-    const bool desired_stops = desired.ddr < 0 && desired.ddr <= toward_desired.ddx_min;
-    const filter::Reference toward_u_d = desired_stops ? filter::Reference{desired_stop(input.desired).u, 0.0, 0.0} : desired;
+    //
+    // The candidate is rest there also where u_d stops before u, at its speed and S+, could reach
+    // that stop: a landing on u_d's parabola would come after its apex, where the parabola turns
+    // back and u_d does not. (Aimed at the parabola while u_d braked a little less hard than u
+    // may, u 1 u behind u_d 0.05 s before u_d stopped braked at U- down to u'' = -47 u/s^2 and
+    // lost 0.55 u/s on planar2-torque2x.)
+    bool desired_stops = false;
+    DesiredStop stop{0, 0};
+    if (desired.ddr < 0) {
+      stop = desired_stop(input.desired);
+      const double reach = now.x + stop.time * (du + stop.time * std::max(bounds.ddx_max, 0.0) / 2);
+      desired_stops = desired.ddr <= toward_desired.ddx_min || reach < stop.u;
+    }
+    const filter::Reference toward_u_d = desired_stops ? filter::Reference{stop.u, 0.0, 0.0} : desired;
     const filter::Reference candidates[] = {toward_u_d, speed_reference(now, bounds), {path_->length(), 0.0, 0.0}};
     const filter::Bounds* candidate_bounds[] = {&toward_desired, &bounds, &toward_rest};
     double smallest = std::numeric_limits<double>::infinity();
