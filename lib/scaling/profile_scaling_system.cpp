@@ -593,6 +593,9 @@ filter::Bounds ProfileScalingSystem::bounds_now(const filter::State& now) {
     // holds the joints' friction at its anchor): anchored at the current u', the caps moved with
     // it, and the target by 0.03-0.04 u/s a period (iiwa7-torque4x: 81.7 jerk sign changes per
     // second against 58.6).
+    // (No cap brings the brake's speed below sqrt(2 a d): where the target is there already, the
+    // cap cannot lower it and is not made, the costliest part of a period.)
+    if (target_speed_ <= std::sqrt(2 * a * d)) continue;
     const double ahead = std::min(path_->length(), u + d);
     const double cap = speed_cap_at(ahead, std::min(du, target_at(ahead).first), effective_);
     target_speed_ = std::min(target_speed_, std::sqrt(cap * cap + 2 * a * d));
