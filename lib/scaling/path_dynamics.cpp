@@ -31,7 +31,8 @@ PathDynamicsTable::PathDynamicsTable(const path::Path& path, DynamicsModel& mode
   spacing_ = path.length() / intervals;
   if (const CoulombFriction* friction = model.joint_friction()) friction_ = *friction;
   const Eigen::Index nodes = intervals + 1;
-  for (Eigen::MatrixXd* m : {&a_, &b_, &d_, &c_, &df_, &ddf_}) m->setZero(n, nodes);
+  Eigen::MatrixXd a, b, d, c;
+  for (Eigen::MatrixXd* m : {&a, &b, &d, &c, &df_, &ddf_}) m->setZero(n, nodes);
   path::PathPoint p(n);
   Eigen::MatrixXd M(n, n);
   Eigen::VectorXd g(n), h_forward(n), h_backward(n);
@@ -39,29 +40,34 @@ PathDynamicsTable::PathDynamicsTable(const path::Path& path, DynamicsModel& mode
     path.evaluate(spacing_ * static_cast<double>(i), p);
     // h_forward = C(f, f') f' + D f' + g, h_backward = C(f, f') f' - D f' + g.
     model.mass_and_bias_both_ways(p.f, p.df, M, g, h_forward, h_backward);
-    a_.col(i).noalias() = M * p.df;
-    b_.col(i).noalias() = M * p.ddf;
-    b_.col(i) = b_.col(i) + (h_forward + h_backward) / 2 - g;
-    d_.col(i) = (h_forward - h_backward) / 2;
-    c_.col(i) = g;
+    a.col(i).noalias() = M * p.df;
+    b.col(i).noalias() = M * p.ddf;
+    b.col(i) = b.col(i) + (h_forward + h_backward) / 2 - g;
+    d.col(i) = (h_forward - h_backward) / 2;
+    c.col(i) = g;
     df_.col(i) = p.df;
     ddf_.col(i) = p.ddf;
   }
-  sa_ = node_slopes(a_, spacing_);
-  sb_ = node_slopes(b_, spacing_);
-  sd_ = node_slopes(d_, spacing_);
-  sc_ = node_slopes(c_, spacing_);
+  nodes_.resize(8 * n, nodes);
+  Eigen::Index block = 0;
+  for (const Eigen::MatrixXd* values : {&a, &b, &d, &c}) {
+    nodes_.middleRows(block, n) = *values;
+    nodes_.middleRows(block + n, n) = node_slopes(*values, spacing_);
+    block += 2 * n;
+  }
 }
 
 void PathDynamicsTable::at_node(int i, PathTorque& out) const {
-  out.a = a_.col(i);
-  out.b = b_.col(i);
-  out.d = d_.col(i);
-  out.c = c_.col(i);
-  out.da = sa_.col(i);
-  out.db = sb_.col(i);
-  out.dd = sd_.col(i);
-  out.dc = sc_.col(i);
+  const Eigen::Index n = dof();
+  const auto node = nodes_.col(i);
+  out.a = node.segment(0, n);
+  out.da = node.segment(n, n);
+  out.b = node.segment(2 * n, n);
+  out.db = node.segment(3 * n, n);
+  out.d = node.segment(4 * n, n);
+  out.dd = node.segment(5 * n, n);
+  out.c = node.segment(6 * n, n);
+  out.dc = node.segment(7 * n, n);
 }
 
 void PathDynamicsTable::evaluate(double u, PathTorque& out) const {
@@ -73,15 +79,24 @@ void PathDynamicsTable::evaluate(double u, PathTorque& out) const {
   const double s2 = s * s, s3 = s2 * s;
   const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
   const double g00 = (6 * s2 - 6 * s) / h, g10 = 3 * s2 - 4 * s + 1, g01 = (-6 * s2 + 6 * s) / h, g11 = 3 * s2 - 2 * s;
-  const auto blend = [&](const Eigen::MatrixXd& v, const Eigen::MatrixXd& m, Eigen::VectorXd& value,
-                         Eigen::VectorXd& slope) {
-    value = h00 * v.col(i) + (h10 * h) * m.col(i) + h01 * v.col(i + 1) + (h11 * h) * m.col(i + 1);
-    slope = g00 * v.col(i) + g10 * m.col(i) + g01 * v.col(i + 1) + g11 * m.col(i + 1);
+  const double m0 = h10 * h, m1 = h11 * h;
+  const Eigen::Index n = dof();
+  const double* left = nodes_.col(i).data();
+  const double* right = nodes_.col(i + 1).data();
+  // Each coefficient's block of values, then of slopes, in both columns (nodes_).
+  const auto blend = [&](Eigen::VectorXd& value, Eigen::VectorXd& slope) {
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const double v0 = left[r], d0 = left[n + r], v1 = right[r], d1 = right[n + r];
+      value[r] = h00 * v0 + m0 * d0 + h01 * v1 + m1 * d1;
+      slope[r] = g00 * v0 + g10 * d0 + g01 * v1 + g11 * d1;
+    }
+    left += 2 * n;
+    right += 2 * n;
   };
-  blend(a_, sa_, out.a, out.da);
-  blend(b_, sb_, out.b, out.db);
-  blend(d_, sd_, out.d, out.dd);
-  blend(c_, sc_, out.c, out.dc);
+  blend(out.a, out.da);
+  blend(out.b, out.db);
+  blend(out.d, out.dd);
+  blend(out.c, out.dc);
 }
 
 }  // namespace tss::scaling

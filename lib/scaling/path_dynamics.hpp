@@ -45,8 +45,8 @@ class PathDynamicsTable {
   // joint count.
   PathDynamicsTable(const path::Path& path, DynamicsModel& model, int intervals);
 
-  Eigen::Index dof() const { return a_.rows(); }
-  int intervals() const { return static_cast<int>(a_.cols()) - 1; }
+  Eigen::Index dof() const { return df_.rows(); }
+  int intervals() const { return static_cast<int>(df_.cols()) - 1; }
   double spacing() const { return spacing_; }  // [u]
   double node(int i) const { return spacing_ * i; }
 
@@ -65,9 +65,10 @@ class PathDynamicsTable {
  private:
   double spacing_;
   CoulombFriction friction_;  // empty when the model has none
-  // dof x (intervals + 1): node values and node slopes of each coefficient.
-  Eigen::MatrixXd a_, b_, d_, c_;
-  Eigen::MatrixXd sa_, sb_, sd_, sc_;
+  // (8 dof) x (intervals + 1): at each node, the values and slopes of a, b, d, c, one block of dof
+  // rows each, in the order value a, slope a, value b, ...: an evaluation reads two contiguous
+  // columns.
+  Eigen::MatrixXd nodes_;
   Eigen::MatrixXd df_, ddf_;  // dof x (intervals + 1): f' and f'' at the nodes
 };
 
