@@ -239,13 +239,14 @@ double ProfileScalingSystem::braked_speed(std::size_t i, double v, double D, dou
   const auto stop_distance = [&](double s) { return s >= onset ? s * (t1 + s / D) / 2 : s * std::sqrt(s / J); };
   const std::vector<double>& xbar = profile_.squared_speed();
   const double h = table_.spacing();
-  double best = v;
+  // (The stop's distance and the square of the best speed change only with it.)
+  double best = v, best_stop = stop_distance(best), best_squared = best * best;
   for (std::size_t k = i + 1; k < xbar.size(); ++k) {
     const double d = h * static_cast<double>(k - i);
-    if (d >= stop_distance(best)) break;
+    if (d >= best_stop) break;
     // (A brake that reaches p at the node started at p or faster: nodes at or above the best
     // speed so far cannot lower it.)
-    if (xbar[k] >= best * best) continue;
+    if (xbar[k] >= best_squared) continue;
     const double p = std::sqrt(xbar[k]);
     double s = 0;
     if (p == 0) {
@@ -266,7 +267,11 @@ double ProfileScalingSystem::braked_speed(std::size_t i, double v, double D, dou
         s = p + J * tau * tau / 2;
       }
     }
-    best = std::min(best, s);
+    if (s < best) {
+      best = s;
+      best_stop = stop_distance(best);
+      best_squared = best * best;
+    }
   }
   return best;
 }
