@@ -5,27 +5,7 @@
 
 namespace tss::scaling {
 
-double speed_limit_quadratic(double c2, double c1, double budget, double ceiling) {
-  // (Where even the positive terms at the ceiling stay within the budget, nothing binds.)
-  if ((std::max(c2, 0.0) * ceiling + std::max(c1, 0.0)) * ceiling <= budget) return ceiling;
-  // (Without the linear term, the closed form the models without a separate damping were
-  // always given, bit for bit.)
-  if (c1 == 0) return c2 > 0 ? std::min(ceiling, std::sqrt(budget / c2)) : ceiling;
-  // The smaller positive root 2 budget / (c1 + sqrt(c1^2 + 4 c2 budget)), written without
-  // cancellation; none where the discriminant is negative or the root is not positive.
-  const double discriminant = c1 * c1 + 4 * c2 * budget;
-  if (discriminant < 0) return ceiling;
-  const double denominator = c1 + std::sqrt(discriminant);
-  if (!(denominator > 0)) return ceiling;
-  return std::min(ceiling, 2 * budget / denominator);
-}
-
-double speed_limit_cubic(double alpha, double gamma, double beta, double budget, double ceiling) {
-  // (Where even the positive terms at the ceiling stay within the budget, nothing binds: most
-  // conditions of a cap, at the cost of the stationary points and the root otherwise.)
-  if (((std::max(alpha, 0.0) * ceiling + std::max(gamma, 0.0)) * ceiling + std::max(beta, 0.0)) * ceiling <= budget) {
-    return ceiling;
-  }
+double speed_limit_cubic_root(double alpha, double gamma, double beta, double budget, double ceiling) {
   const auto p = [&](double v) { return ((alpha * v + gamma) * v + beta) * v - budget; };
   const auto dp = [&](double v) { return (3 * alpha * v + 2 * gamma) * v + beta; };
   // Stationary points of p in (0, ceiling), ascending.
