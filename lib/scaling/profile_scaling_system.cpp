@@ -311,14 +311,20 @@ void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample
   // tau' = a u''' + b_rate, and the speed model anchored on this state.
   const PathTorque& p = into.torque;
   TorqueAlongPath& t = torque_;
-  t.a = p.a;
-  t.b2 = p.b;
-  t.b = (p.b * du + p.d) * du + p.c;
-  t.b_rate = (p.da + 2 * p.b) * (du * ddu) + ((p.db * du + p.dd) * du + p.dc) * du + p.d * ddu;
+  // (One pass over the joints for the terms before the friction and one for those after it: a
+  // vector expression per term cost more than its arithmetic on 6 or 7 joints.)
+  const Eigen::Index n = p.a.size();
+  const double du_ddu = du * ddu;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    t.a[i] = p.a[i];
+    t.b2[i] = p.b[i];
+    t.b[i] = (p.b[i] * du + p.d[i]) * du + p.c[i];
+    t.b_rate[i] = (p.da[i] + 2 * p.b[i]) * du_ddu + ((p.db[i] * du + p.dd[i]) * du + p.dc[i]) * du + p.d[i] * ddu;
+    t.spread[i] = 0;
+  }
   // The joints' Coulomb friction at the desired joint velocity and acceleration; at the current
   // and the next state as the feedback supplies it then, and where a positive u'' would be back
   // at zero (bounds_now) anywhere between what it supplies now and then.
-  t.spread.setZero();
   if (const CoulombFriction* friction = table_.friction()) {
     if (at == FeedbackAt::steady || !loop_friction_.active()) {
       friction->add_along_path(into.point, du, ddu, t.b, t.b_rate);
@@ -337,13 +343,15 @@ void ProfileScalingSystem::torque_at(double u, double du, double ddu, PathSample
   // (The damping's share exactly in the speed: held at the anchor instead, the cap at a point
   // moved by up to ten times a change of the anchor's speed, and where it was anchored at the
   // current u', the target moved with the state in a cycle of about 11 periods, iiwa7-torque4x.)
-  t.b1 = p.d;
-  t.b0 = t.b - (p.b * du + p.d) * du;
-  t.r3 = p.db;
-  t.r2 = p.dd;
-  t.r1 = p.dc;
-  t.r1_ddu = p.da + 2 * p.b;
-  t.r0 = t.b_rate - ((t.r3 * du + t.r2) * du + t.r1 + t.r1_ddu * ddu) * du;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    t.b1[i] = p.d[i];
+    t.b0[i] = t.b[i] - (p.b[i] * du + p.d[i]) * du;
+    t.r3[i] = p.db[i];
+    t.r2[i] = p.dd[i];
+    t.r1[i] = p.dc[i];
+    t.r1_ddu[i] = p.da[i] + 2 * p.b[i];
+    t.r0[i] = t.b_rate[i] - ((t.r3[i] * du + t.r2[i]) * du + t.r1[i] + t.r1_ddu[i] * ddu) * du;
+  }
   // The feedback on the plant's lag at the next state, after the step the anticipation checks,
   // taken as anywhere between none and all of it (docs/tss.md#the-plants-lag): so the next state
   // lies inside its intervals with and without it. The intervals at a state, which the loop
