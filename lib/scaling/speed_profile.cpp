@@ -1,7 +1,11 @@
 #include "scaling/speed_profile.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
 
 #include "scaling/interval.hpp"
 
@@ -39,7 +43,10 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
   xbar_.back() = 0;
   infeasible_nodes_ = 0;
   std::vector<JointRow> rows(static_cast<std::size_t>(n));
-  path::PathPoint between(n);
+  // The path half-way below and above the node; the point half-way above node i is the one
+  // half-way below node i + 1, made the node before, where the two u are the same bit for bit.
+  path::PathPoint below(n), above(n);
+  double below_u = std::numeric_limits<double>::quiet_NaN();
   PathTorque t(n);
   const CoulombFriction* friction_model = table.friction();
 
@@ -58,8 +65,19 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
     // The joint velocity limits at the node and half-way to each neighbour: x is interpolated
     // linearly between nodes, and a joint's f' peaking between two of them would leave the
     // interpolation above its limit there.
+    std::swap(above, below);
+    const double above_u = below_u;
     for (int side = -1; side <= 1; ++side) {
-      if (side != 0) path.evaluate(std::clamp(table.node(i) + side * h / 2, 0.0, path.length()), between);
+      if (side != 0) {
+        const double u = std::clamp(table.node(i) + side * h / 2, 0.0, path.length());
+        if (side < 0) {
+          path.evaluate(u, below);
+          below_u = u;
+        } else if (std::isnan(u) || std::bit_cast<std::uint64_t>(u) != std::bit_cast<std::uint64_t>(above_u)) {
+          path.evaluate(u, above);
+        }
+      }
+      const path::PathPoint& between = side < 0 ? below : above;
       for (Eigen::Index j = 0; j < n; ++j) {
         const double df = side == 0 ? df_node[j] : between.df[j];
         const double v = df > 0 ? limits.velocity_max[j] : limits.velocity_min[j];
