@@ -9,7 +9,10 @@
 // within 1e-6 of the limit (the TSS issue's target; 3.8e-16 measured), no sample outside the
 // reported bounds (2.11) that the TSS did not declare (the TSS issue's target), u never more than
 // 1e-9 of u_f ahead of u_d (the TSS issue's target; 5.5e-10 measured, 1.9e-9, 1.7e-9 and 4.3e-9
-// on planar2, PUMA 560 and iiwa 7 in u). Torque excess and the jerk's sign changes are printed.
+// on planar2, PUMA 560 and iiwa 7 in u), torque and torque rate within 1 % of the limit on the
+// paths that can be held at rest everywhere (the TSS issue's target; 0.0012 measured; on the others
+// the arm may be beyond a limit already at rest where the run stops, as its notes say: iiwa 7
+// joint 3 needs 9.2 N m against 6 at the start of a case). The jerk's sign changes are printed.
 
 #include <algorithm>
 #include <cmath>
@@ -52,6 +55,10 @@ struct Worst {
   std::vector<double> torques, flips;
   std::string creeping;  // which cases crept: index, when near u_f, u_f - u at the end
   std::string kinematic_where;   // the case, column and time of the largest kinematic excess
+  // The largest torque or torque-rate excess on paths held at rest everywhere, and on the others;
+  // the case, column and time of each.
+  double torque_unheld = 0;
+  std::string torque_where, torque_unheld_where;
   std::string lead_where;        // the case and time where u is furthest ahead of u_d
   std::string lead_share_where;  // and where it is, as a share of u_f
   std::string undeclared_where;  // the cases with undeclared samples outside: how many, from when
@@ -70,6 +77,12 @@ RunEnd check_run(const scenario::ManipulatorScenario& s, const simulation::Manip
   const scaling::JointLimits& limits = s.limits.at(0);
   const auto col = [&](const std::string& name) { return t.column_index(name); };
   const std::size_t u = col("u"), u_d = col("u_d"), du = col("du");
+  const bool held = std::none_of(run.summary.notes.begin(), run.summary.notes.end(), [](const std::string& note) {
+    return note.find("holding the arm at rest") != std::string::npos;
+  });
+  // (On a path that cannot be held, the arm may be beyond a torque limit at rest where it stops.)
+  double& worst_torque = held ? w.torque : w.torque_unheld;
+  std::string& worst_torque_where = held ? w.torque_where : w.torque_unheld_where;
   double torque = 0;
   for (std::size_t k = 0; k < t.row_count(); ++k) {
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -90,8 +103,16 @@ RunEnd check_run(const scenario::ManipulatorScenario& s, const simulation::Manip
                               std::to_string(t.at(k, 0));
         }
       }
-      torque = std::max({torque, excess("tau", limits.torque_min[i], limits.torque_max[i]),
-                         excess("dtau", limits.torque_rate_min[i], limits.torque_rate_max[i])});
+      for (const auto& [column, value] :
+           {std::pair<const char*, double>{"tau", excess("tau", limits.torque_min[i], limits.torque_max[i])},
+            {"dtau", excess("dtau", limits.torque_rate_min[i], limits.torque_rate_max[i])}}) {
+        torque = std::max(torque, value);
+        if (value > worst_torque) {
+          worst_torque = value;
+          worst_torque_where = "case " + std::to_string(w.torques.size()) + ", " + column + joint + " at t = " +
+                           std::to_string(t.at(k, 0));
+        }
+      }
     }
     const auto b = [&](const char* name) { return t.at(k, col(name)); };
     if (!(b("du_min") <= 0 && b("du_max") >= 0 && b("ddu_min") < 0 && b("ddu_max") >= 0 && b("dddu_min") < 0 &&
@@ -121,9 +142,6 @@ RunEnd check_run(const scenario::ManipulatorScenario& s, const simulation::Manip
   }
   const bool finished = end_gap <= 1e-9 * s.path->length();
   if (finished) ++w.finished;
-  const bool held = std::none_of(run.summary.notes.begin(), run.summary.notes.end(), [](const std::string& note) {
-    return note.find("holding the arm at rest") != std::string::npos;
-  });
   if (!held) ++w.unheld;
   const bool at_rest = t.at(t.row_count() - 1, du) <= 1e-9;
   const bool moving_at_end = !finished && !at_rest;
@@ -139,7 +157,6 @@ RunEnd check_run(const scenario::ManipulatorScenario& s, const simulation::Manip
     w.undeclared_where += " case " + std::to_string(w.torques.size()) + " (" + std::to_string(inside.undeclared) +
                           " from t = " + std::to_string(inside.first_undeclared_t) + ")";
   }
-  w.torque = std::max(w.torque, torque);
   w.torques.push_back(torque);
   w.flips.push_back(run.summary.jerk_sign_changes_per_second);
   return {moving_at_end, held};
@@ -205,11 +222,12 @@ TEST_P(RandomPaths, ProfileMethodKeepsItsPropertiesOnRandomSplines) {
   }
   std::printf("%s, %d random splines, profile method: kinematic excess at most %.3g (%s); u ahead of u_d at most "
               "%.3g (%s), %.3g of u_f at most (%s); backward steps %ld; invalid intervals %ld; outside the reported bounds %ld samples, %ld of them undeclared; finished %ld, still moving at the end %ld (the paths of %ld cannot be held at rest within the TSS's torque range somewhere), creeping %ld; slower than the uniform slow-down %ld of the %ld compared (on paths not held: %ld of %ld); torque or torque-rate "
-              "excess median %.3g, max %.3g; jerk sign changes per second median %.1f, max %.1f\n",
+              "excess median %.3g, max %.3g (%s; on paths not held %.3g, %s); jerk sign changes per second median %.1f, max %.1f\n",
               GetParam().c_str(), kCasesPerArm, w.kinematic, w.kinematic_where.c_str(), w.lead, w.lead_where.c_str(), w.lead_share, w.lead_share_where.c_str(), w.backward, w.invalid, w.outside, w.undeclared, w.finished, w.moving, w.unheld, w.creep, w.slower, w.compared, w.slower_unheld, w.compared_unheld,
-              median(w.torques), w.torque, median(w.flips), *std::max_element(w.flips.begin(), w.flips.end()));
+              median(w.torques), w.torque, w.torque_where.c_str(), w.torque_unheld, w.torque_unheld_where.c_str(), median(w.flips), *std::max_element(w.flips.begin(), w.flips.end()));
   EXPECT_LE(w.kinematic, 1e-6) << w.kinematic_where;
   EXPECT_LE(w.lead_share, 1e-9) << w.lead_share_where;
+  EXPECT_LE(w.torque, 0.01) << w.torque_where;
   EXPECT_EQ(w.backward, 0);
   EXPECT_EQ(w.invalid, 0);
   EXPECT_EQ(w.creep, 0) << w.creeping;
