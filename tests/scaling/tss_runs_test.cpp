@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -207,52 +208,50 @@ struct WorstRun {
   }
 };
 
-// The TSS issue asks the commanded torque and torque rate to hold within 1 % of their limits with
-// the scenario's noise and model error: every scaled scenario of the directory as it is, the
-// profile method. 0 measured on all 20 (0.024 before the reserve covered the disturbance's play
-// and the noise beyond it, docs/tss.md#feedback-reserve).
-TEST(Scaling, ProfileMethodHoldsTheTorqueWithNoise) {
+// Every scaled scenario of the directory (harder pairs and the third arm included) with the
+// profile method, changed by `adjust` first: each run's torque or torque-rate excess printed
+// (kinematic limits are not judged: a tolerance of 1, their excess is never positive), the largest
+// returned.
+WorstRun worst_torque_excess(const char* label, const std::function<void(scenario::ManipulatorScenario&)>& adjust) {
   const std::vector<std::filesystem::path> files = testing::scaled_scenario_files();
-  ASSERT_GE(files.size(), 20u);
+  EXPECT_GE(files.size(), 20u);
   WorstRun worst;
   for (const auto& file : files) {
     auto s = load(file, ScalingMethod::profile);
+    adjust(s);
     const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
-    worst.take(judge(s, run.trace, 1.0, 0, 0), s.header.name);
+    const Excess e = judge(s, run.trace, 1.0, 0, 0);
+    std::printf("%s, %s: torque or torque-rate excess %.3g of the limit (%s)\n", s.header.name.c_str(), label, e.worst,
+                e.where.c_str());
+    worst.take(e, s.header.name);
   }
-  std::printf("largest torque or torque-rate excess with noise: %.3g (%s); the issue's target 0.01\n", worst.excess,
-              worst.where.c_str());
+  std::printf("largest torque or torque-rate excess %s: %.3g (%s)\n", label, worst.excess, worst.where.c_str());
+  return worst;
+}
+
+// The TSS issue asks the commanded torque and torque rate to hold within 1 % of their limits with
+// the scenario's noise and model error: every scaled scenario as it is. 0 measured on all 20
+// (0.024 before the reserve covered the disturbance's play and the noise beyond it,
+// docs/tss.md#feedback-reserve).
+TEST(Scaling, ProfileMethodHoldsTheTorqueWithNoise) {
+  const WorstRun worst = worst_torque_excess("with noise", [](scenario::ManipulatorScenario&) {});
   EXPECT_LE(worst.excess, 0.01) << worst.where;
 }
 
-// The TSS issue asks the torque and torque rate to hold within 1e-3 of their limits with the
-// exact model and no sensor noise. Every scaled scenario of the directory (harder pairs and the
-// third arm included), the sensor's noise and quantisation set to 0 (the Kalman filter kept as
-// the scenario tunes it), the controller's model the plant's (mass_scale 1), the profile method.
-// The IDC's feedback on the plant's lag behind each fast change of u'' is modelled
+// And within 1e-3 with the exact model and no sensor noise: the sensor's noise and quantisation
+// set to 0 (the Kalman filter kept as the scenario tunes it), the controller's model the plant's
+// (mass_scale 1). The IDC's feedback on the plant's lag behind each fast change of u'' is modelled
 // (docs/tss.md#the-plants-lag; 7.7e-3 on iiwa7-torque4x before). Not met yet: 1.22e-3 measured on
 // puma560-torque2x, joint 1 where it reverses and stiction holds it
 // (docs/tss.md#what-holds-and-what-does-not). Asserted as measured, so that it does not grow.
 constexpr double kNoiseFreeTorqueTolerance = 0.0015;
 
 TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
-  const std::vector<std::filesystem::path> files = testing::scaled_scenario_files();
-  ASSERT_GE(files.size(), 20u);
-  WorstRun worst;
-  for (const auto& file : files) {
-    auto s = load(file, ScalingMethod::profile);
-    ASSERT_EQ(s.controller.mass_scale, 1.0) << file;
+  const WorstRun worst = worst_torque_excess("without noise", [](scenario::ManipulatorScenario& s) {
+    ASSERT_EQ(s.controller.mass_scale, 1.0) << s.header.name;
     std::fill(s.sensor.noise_std.begin(), s.sensor.noise_std.end(), 0.0);
     std::fill(s.sensor.quantisation.begin(), s.sensor.quantisation.end(), 0.0);
-    const auto run = simulation::run_manipulator(s, simulation::make_trajectory_scaling(s));
-    // Kinematic limits are not judged here (a tolerance of 1: their excess is never positive).
-    const Excess e = judge(s, run.trace, 1.0, 0, 0);
-    std::printf("%s, no noise: torque or torque-rate excess %.3g of the limit (%s)\n", s.header.name.c_str(),
-                e.worst, e.where.c_str());
-    worst.take(e, s.header.name);
-  }
-  std::printf("largest torque or torque-rate excess without noise: %.3g (%s); the issue's target 1e-3\n", worst.excess,
-              worst.where.c_str());
+  });
   EXPECT_LE(worst.excess, kNoiseFreeTorqueTolerance) << worst.where;
 }
 
