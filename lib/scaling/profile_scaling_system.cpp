@@ -736,7 +736,6 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   }
   const filter::State now = filter_.state();
   if (input.t > 0) follow_disturbance(input);
-  last_state_ = now;
   // (The intervals at the last state were the estimator's fallback where none was feasible.)
   constexpr BoundsStatus kInfeasible = BoundsStatus::acceleration_infeasible | BoundsStatus::jerk_infeasible;
   const bool was_infeasible = has(status_, kInfeasible);
@@ -926,6 +925,10 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     ++attempt;
   }
   arrive_or_hold(input.desired, now, bounds, chosen_filter, sample);
+  // The state sent: the arrival sends rest on u_f instead of the current state, and the torque
+  // the loop then commands is that of rest (taken as the current state's, a u'' off, it showed as
+  // a disturbance of 1.5 N m at the arrival in profile_disturbance_test.cpp).
+  last_state_ = sample.state;
   aimed_behind_ = aimed_behind;
   held_lag_ = lag_a_ * (0.5 * (chosen_filter.state().ddx - sample.state.ddx));  // the step taken
   filter_ = chosen_filter;

@@ -275,7 +275,7 @@ class ProfileScalingSystem final : public path::ParameterSource {
   static constexpr double kReplanShare = 0.02;
   static constexpr double kReplanInterval = 0.05;  // [s]
   double last_plan_time_ = 0;  // [s]
-  filter::State last_state_;
+  filter::State last_state_;  // the state the last period sent
   double aimed_behind_ = 0;  // the aim of the period before, from which the next one starts [u]
 };
 
