@@ -832,6 +832,8 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   double aimed_behind = aim ? aimed_behind_ : 0.0;  // [u]
   if (aimed_behind > 0) desired.r -= aimed_behind;
   bool braked_whole = false;
+  // Where u_d stops if it keeps decelerating: of u_d alone, the same for every attempt below.
+  const DesiredStop stop = desired.ddr < 0 ? desired_stop(input.desired) : DesiredStop{0, 0};
   for (int attempt = 0, aimed = 0;;) {
     filter::Bounds toward_desired = bounds, toward_rest = bounds;
     toward_desired.ddx_min = std::max(bounds.ddx_min, desired_ddu_min);
@@ -850,9 +852,7 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
     // may, u 1 u behind u_d 0.05 s before u_d stopped braked at U- down to u'' = -47 u/s^2 and
     // lost 0.55 u/s on planar2-torque2x.)
     bool desired_stops = false;
-    DesiredStop stop{0, 0};
     if (desired.ddr < 0) {
-      stop = desired_stop(input.desired);
       const double reach = now.x + stop.time * (du + stop.time * std::max(bounds.ddx_max, 0.0) / 2);
       desired_stops = desired.ddr <= toward_desired.ddx_min || reach < stop.u;
     }

@@ -44,7 +44,8 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
   infeasible_nodes_ = 0;
   std::vector<JointRow> rows(static_cast<std::size_t>(n));
   // The path half-way below and above the node; the point half-way above node i is the one
-  // half-way below node i + 1, made the node before, where the two u are the same bit for bit.
+  // half-way below node i + 1, made the node before, where the two u are the same bit for bit
+  // (below_u starts as NaN, whose bits no u has).
   path::PathPoint below(n), above(n);
   double below_u = std::numeric_limits<double>::quiet_NaN();
   PathTorque t(n);
@@ -73,7 +74,7 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
         if (side < 0) {
           path.evaluate(u, below);
           below_u = u;
-        } else if (std::isnan(u) || std::bit_cast<std::uint64_t>(u) != std::bit_cast<std::uint64_t>(above_u)) {
+        } else if (std::bit_cast<std::uint64_t>(u) != std::bit_cast<std::uint64_t>(above_u)) {
           path.evaluate(u, above);
         }
       }

@@ -7,7 +7,6 @@
 #include "estimation/joint_state_estimator.hpp"
 #include "io/number_text.hpp"
 #include "sensor/position_sensor.hpp"
-#include "simulation/controller_dynamics.hpp"
 
 namespace tss::simulation {
 
@@ -131,10 +130,9 @@ FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& s, int
   return share;
 }
 
-scaling::FeedbackReserve feedback_reserve(const scenario::ManipulatorScenario& s, const FeedbackShare& share) {
-  ControllerDynamics model(*s.model, s.controller);
-  const Eigen::VectorXd scale =
-      scaling::noise_scale_along_path(*s.path, model, share.acceleration, share.configuration);
+scaling::FeedbackReserve feedback_reserve(const path::Path& path, scaling::DynamicsModel& model,
+                                          const FeedbackShare& share) {
+  const Eigen::VectorXd scale = scaling::noise_scale_along_path(path, model, share.acceleration, share.configuration);
   // The torque held back covers the play by which the measured disturbance may trail the
   // low-passed noise and the noise beyond it: with the play as wide as the reserve, a disturbance
   // rising toward a limit left no margin for the noise (puma560-torque2x,

@@ -39,12 +39,13 @@ FeedbackShare measure_feedback_share(const scenario::ManipulatorScenario& scenar
 // The scenario's sensor with the seed of its own that the measurement uses.
 sensor::SensorSettings feedback_share_sensor(const scenario::ManipulatorScenario& scenario);
 
-// What the profile TSS holds back for the feedback on the scenario's path: the share with a
-// fifth more, for the longer run (its largest value over 2000 samples is about 3.5 standard
-// deviations); as torque, the low-passed and the high-passed share together, as play the
-// low-passed share, both scaled to where on the path M(q) makes the share largest
-// (scaling::noise_scale_along_path on the controller's model; docs/tss.md#feedback-reserve).
-scaling::FeedbackReserve feedback_reserve(const scenario::ManipulatorScenario& scenario, const FeedbackShare& share);
+// What the profile TSS holds back for the feedback on `path`: the share with a fifth more, for
+// the longer run (its largest value over 2000 samples is about 3.5 standard deviations); as
+// torque, the low-passed and the high-passed share together, as play the low-passed share, both
+// scaled to where on the path M(q) makes the share largest (scaling::noise_scale_along_path on
+// `model`, the controller's; docs/tss.md#feedback-reserve).
+scaling::FeedbackReserve feedback_reserve(const path::Path& path, scaling::DynamicsModel& model,
+                                          const FeedbackShare& share);
 
 // One line per joint where that share alone already exceeds a limit in force at t = 0 (half the
 // torque range, or the smaller torque-rate bound): no TSS can hold that limit with this noise and

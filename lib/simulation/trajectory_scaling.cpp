@@ -1,5 +1,6 @@
 #include "simulation/trajectory_scaling.hpp"
 
+#include <utility>
 #include <vector>
 
 #include "io/input_error.hpp"
@@ -11,8 +12,9 @@ namespace tss::simulation {
 std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& s,
                                                                     const FeedbackShare& share) {
   simulation::ControllerDynamics dynamics(*s.model, s.controller);
+  scaling::FeedbackReserve reserve = feedback_reserve(*s.path, dynamics, share);
   // The TSS's own copy of the schedule, checked when the scenario was read.
-  return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, s.limits, feedback_reserve(s, share),
+  return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, s.limits, std::move(reserve),
                                                          s.header.sample_time, s.scaling_settings);
 }
 

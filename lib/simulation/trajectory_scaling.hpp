@@ -13,8 +13,8 @@
 namespace tss::simulation {
 
 // share: the feedback share measured on the arm at rest (feedback_share.hpp), the one the run
-// reports on, so that a run measures it once; the profile method holds back feedback_reserve(scenario, share),
-// the reactive method does not use it.
+// reports on, so that a run measures it once; the profile method holds back the
+// feedback_reserve made of it on the controller's model, the reactive method does not use it.
 std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& scenario,
                                                                const FeedbackShare& share);
 // The same with the share measured here.

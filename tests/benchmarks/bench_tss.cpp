@@ -118,9 +118,9 @@ void tss_start_part(benchmark::State& state, const char* scenario_name, int inte
   auto s = tss::scenario::read_manipulator_scenario(tss::scenario::load_yaml_file(file), file);
   s.scaling_settings.method = tss::scaling::ScalingMethod::profile;
   s.scaling_settings.profile_intervals = intervals;
-  const tss::scaling::FeedbackReserve reserve =
-      tss::simulation::feedback_reserve(s, tss::simulation::measure_feedback_share(s));
   tss::simulation::ControllerDynamics dynamics(*s.model, s.controller);
+  const tss::scaling::FeedbackReserve reserve =
+      tss::simulation::feedback_reserve(*s.path, dynamics, tss::simulation::measure_feedback_share(s));
   for (auto _ : state) {
     switch (part) {
       case StartPart::feedback_share:

@@ -87,8 +87,8 @@ TEST(FeedbackShare, ScalesWithTheMassMatrixAlongThePath) {
   for (const auto& file : testing::scaled_scenario_files()) {
     auto s = scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
     const simulation::FeedbackShare at_start = simulation::measure_feedback_share(s);
-    const scaling::FeedbackReserve reserve = simulation::feedback_reserve(s, at_start);
     simulation::ControllerDynamics model(*s.model, s.controller);
+    const scaling::FeedbackReserve reserve = simulation::feedback_reserve(*s.path, model, at_start);
     const Eigen::Index n = s.dof();
     Eigen::MatrixXd M(n, n);
     const auto size = [&](const Eigen::VectorXd& q) {
