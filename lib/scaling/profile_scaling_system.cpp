@@ -115,6 +115,11 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   lag_a_.setZero(n);
   if (const FeedbackGains* gains = dynamics.feedback_gains()) lag_feedback_ = FeedbackResponse(*gains, sample_time, 0);
   held_disturbance_.setZero(n);
+  next_disturbance_.setZero(n);
+  one_step_disturbance_.setZero(n);
+  disturbance_trend_.setZero(n);
+  trend_gain_ = std::min(1.0, sample_time / kTrendTime);
+  lag_periods_ = reserve_.disturbance_time / sample_time;
   surprise_.setZero(n);
   anticipated_held_back_ = reserve_.torque;
   surprise_decay_ = std::exp(-sample_time / kSurpriseTime);
@@ -182,7 +187,6 @@ void ProfileScalingSystem::plan() {
   last_anticipated_ = effective_;
   last_effective_ = effective_;
   lookback_ = effective_;
-  next_disturbance_ = held_disturbance_;
   // u never goes back, so the nodes behind the current one are not read again: the pass stops
   // there (a re-made profile costs the rest of the path, not all of it).
   const int first = std::max(0, static_cast<int>(std::floor(filter_.state().x / table_.spacing())) - 1);
@@ -676,9 +680,15 @@ void ProfileScalingSystem::follow_disturbance(const path::SourceInput& input) {
                                       disturbance_[i] + reserve_.play[i]);
     // Where it will be held a period on if it keeps moving as over the last one, give or take
     // the largest recent miss of that prediction (decaying over kSurpriseTime).
-    const double miss = std::abs(held_disturbance_[i] - next_disturbance_[i]);
+    const double miss = std::abs(held_disturbance_[i] - one_step_disturbance_[i]);
     surprise_[i] = std::max(miss, surprise_[i] * surprise_decay_);
-    next_disturbance_[i] = 2 * held_disturbance_[i] - held_before;
+    const double step = held_disturbance_[i] - held_before;
+    one_step_disturbance_[i] = held_disturbance_[i] + step;
+    // The low-pass lags a ramp by its time constant: the next sample's torque carries the
+    // disturbance that far on as well, along its trend smoothed over kTrendTime (the step alone
+    // follows the noise's moves beyond the play; docs/tss.md#feedback-reserve).
+    disturbance_trend_[i] += trend_gain_ * (step - disturbance_trend_[i]);
+    next_disturbance_[i] = one_step_disturbance_[i] + lag_periods_ * disturbance_trend_[i];
   }
   disturbance_history_[history_next_] = held_disturbance_;
   history_next_ = (history_next_ + 1) % disturbance_history_.size();
@@ -703,12 +713,6 @@ void ProfileScalingSystem::follow_disturbance(const path::SourceInput& input) {
   // velocities acted over it; and its answer to the lag of the step taken.
   if (loop_friction_.active()) loop_friction_.step(held_friction_);
   if (lag_feedback_.active()) lag_feedback_.step(held_lag_);
-  anticipated_.torque_min.swap(last_anticipated_.torque_min);
-  anticipated_.torque_max.swap(last_anticipated_.torque_max);
-  anticipated_held_back_ = reserve_.torque + surprise_;
-  anticipated_low_ = trusted_window_.low().cwiseMin(next_disturbance_);
-  anticipated_high_ = trusted_window_.high().cwiseMax(next_disturbance_);
-  narrow_torque_limits(anticipated_low_, anticipated_high_, anticipated_held_back_, anticipated_);
   // The profile assumed the disturbance of when it was made, for the rest of the path: made
   // again once it has stayed kReplanShare of a torque limit away from that for kTrustTime
   // (the intervals at the state follow it meanwhile; re-made on every move, a friction flip's
@@ -726,6 +730,14 @@ void ProfileScalingSystem::follow_disturbance(const path::SourceInput& input) {
       break;
     }
   }
+  // (After a re-made profile, which starts anticipated_ from effective_: before it, the period
+  // of a re-made profile anticipated nothing, and puma560-torque2x without noise ran 0.010 over.)
+  anticipated_.torque_min.swap(last_anticipated_.torque_min);
+  anticipated_.torque_max.swap(last_anticipated_.torque_max);
+  anticipated_held_back_ = reserve_.torque + surprise_;
+  anticipated_low_ = trusted_window_.low().cwiseMin(next_disturbance_);
+  anticipated_high_ = trusted_window_.high().cwiseMax(next_disturbance_);
+  narrow_torque_limits(anticipated_low_, anticipated_high_, anticipated_held_back_, anticipated_);
 }
 
 path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {

@@ -266,8 +266,14 @@ class ProfileScalingSystem final : public path::ParameterSource {
   Eigen::VectorXd held_disturbance_;
   Eigen::VectorXd planned_disturbance_;  // held_disturbance_ when the profile was made
   // held_disturbance_ a period on, if it moves as over the last period [N m].
-  Eigen::VectorXd next_disturbance_;
-  // The largest recent miss of that prediction, decaying with time constant kSurpriseTime [N m],
+  Eigen::VectorXd one_step_disturbance_;
+  // The disturbance the next sample's torque carries: one_step_disturbance_ and the low-pass's
+  // lag (disturbance_time, lag_periods_ periods) along the trend of held_disturbance_ per period,
+  // smoothed over kTrendTime [N m].
+  Eigen::VectorXd next_disturbance_, disturbance_trend_;
+  static constexpr double kTrendTime = 0.04;  // [s]
+  double trend_gain_ = 0, lag_periods_ = 0;
+  // The largest recent miss of one_step_disturbance_, decaying with time constant kSurpriseTime [N m],
   // and what anticipated_ holds back: the reserve and it.
   Eigen::VectorXd surprise_, anticipated_held_back_;
   static constexpr double kSurpriseTime = 0.05;  // [s]

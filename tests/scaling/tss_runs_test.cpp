@@ -241,12 +241,12 @@ TEST(Scaling, ProfileMethodHoldsTheTorqueWithNoise) {
 // And within 1e-3 with the exact model and no sensor noise: the sensor's noise and quantisation
 // set to 0 (the Kalman filter kept as the scenario tunes it), the controller's model the plant's
 // (mass_scale 1). The IDC's feedback on the plant's lag behind each fast change of u'' is modelled
-// (docs/tss.md#the-plants-lag; 7.7e-3 on iiwa7-torque4x before). Not met yet: 1.22e-3 measured on
-// puma560-torque2x, joint 1 where it reverses and stiction holds it
-// (docs/tss.md#what-holds-and-what-does-not). Asserted as measured, so that it does not grow.
-constexpr double kNoiseFreeTorqueTolerance = 0.0015;
+// (docs/tss.md#the-plants-lag; 7.7e-3 on iiwa7-torque4x before), and the measured disturbance is
+// carried over its low-pass's lag (docs/tss.md#feedback-reserve; 1.22e-3 on puma560-torque2x
+// before, joint 1 after its reversal). 9.1e-5 measured.
+constexpr double kNoiseFreeTorqueTolerance = 1e-3;
 
-TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
+TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorque) {
   const WorstRun worst = worst_torque_excess("without noise", [](scenario::ManipulatorScenario& s) {
     ASSERT_EQ(s.controller.mass_scale, 1.0) << s.header.name;
     std::fill(s.sensor.noise_std.begin(), s.sensor.noise_std.end(), 0.0);
@@ -259,10 +259,10 @@ TEST(Scaling, ProfileMethodWithoutNoiseHoldsTheTorqueAsMeasured) {
 // so the Kalman filter is tuned for no noise: its measurement variance is 0 and it follows the
 // measured positions). u never passes u_d or u_f by more than 1e-9 of u_f and lands on u_f
 // (before, on puma560-torque2x and -torque4x the landing onto rest ran 3.8e-7 past u_f for good).
-// The torque excess is printed and asserted as measured, so that it does not grow: 1.00e-2 of the
-// limit on puma560-torque2x (joint 1, where u'' swings up at 3500 u/s^3; the TSS issue's target is
-// 1e-3), docs/tss.md#what-holds-and-what-does-not.
-constexpr double kNoiseFreeFileTorqueTolerance = 0.011;
+// The torque excess is within the TSS issue's 1e-3 as well: 2.7e-5 measured (1.00e-2 on
+// puma560-torque2x, joint 1, before the disturbance was carried over its low-pass's lag and
+// anticipated also in the period of a re-made profile, docs/tss.md#feedback-reserve).
+constexpr double kNoiseFreeFileTorqueTolerance = 1e-3;
 
 TEST(Scaling, ProfileMethodWithoutNoiseInTheFileStopsOnTheEnd) {
   const std::vector<std::filesystem::path> files = testing::scaled_scenario_files();
