@@ -1,8 +1,13 @@
 #include "scaling/path_dynamics.hpp"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 namespace tss::scaling {
 
@@ -24,30 +29,52 @@ Eigen::MatrixXd node_slopes(const Eigen::MatrixXd& values, double spacing) {
 
 }  // namespace
 
-PathDynamicsTable::PathDynamicsTable(const path::Path& path, DynamicsModel& model, int intervals) {
+PathDynamicsTable::PathDynamicsTable(const path::Path& path, DynamicsModel& model, int intervals)
+    : PathDynamicsTable(path, std::array<DynamicsModel*, 1>{&model}, intervals) {}
+
+PathDynamicsTable::PathDynamicsTable(const path::Path& path, std::span<DynamicsModel* const> models, int intervals) {
   const Eigen::Index n = path.dof();
   if (intervals < 2) throw std::invalid_argument("PathDynamicsTable: intervals must be at least 2");
-  if (model.dof() != n) throw std::invalid_argument("PathDynamicsTable: path and model disagree on the joint count");
+  if (models.empty()) throw std::invalid_argument("PathDynamicsTable: no model");
+  for (const DynamicsModel* model : models) {
+    if (model->dof() != n) throw std::invalid_argument("PathDynamicsTable: path and model disagree on the joint count");
+  }
   spacing_ = path.length() / intervals;
-  if (const CoulombFriction* friction = model.joint_friction()) friction_ = *friction;
+  if (const CoulombFriction* friction = models.front()->joint_friction()) friction_ = *friction;
   const Eigen::Index nodes = intervals + 1;
   Eigen::MatrixXd a, b, d, c;
-  for (Eigen::MatrixXd* m : {&a, &b, &d, &c, &df_, &ddf_}) m->setZero(n, nodes);
-  path::PathPoint p(n);
-  Eigen::MatrixXd M(n, n);
-  Eigen::VectorXd g(n), h_forward(n), h_backward(n);
-  for (Eigen::Index i = 0; i < nodes; ++i) {
-    path.evaluate(spacing_ * static_cast<double>(i), p);
-    // h_forward = C(f, f') f' + D f' + g, h_backward = C(f, f') f' - D f' + g.
-    model.mass_and_bias_both_ways(p.f, p.df, M, g, h_forward, h_backward);
-    a.col(i).noalias() = M * p.df;
-    b.col(i).noalias() = M * p.ddf;
-    b.col(i) = b.col(i) + (h_forward + h_backward) / 2 - g;
-    d.col(i) = (h_forward - h_backward) / 2;
-    c.col(i) = g;
-    df_.col(i) = p.df;
-    ddf_.col(i) = p.ddf;
-  }
+  // (Every column is written below.)
+  for (Eigen::MatrixXd* m : {&a, &b, &d, &c, &f_, &df_, &ddf_, &dddf_}) m->resize(n, nodes);
+  // Blocks small enough that a thread the machine holds back leaves little for the others to wait
+  // on at the end, large enough that taking one costs nothing next to its nodes (~2 us each).
+  constexpr Eigen::Index kBlock = 64;
+  std::atomic<Eigen::Index> next_block{0};
+  const auto tabulate = [&](DynamicsModel& model) {
+    path::PathPoint p(n);
+    Eigen::MatrixXd M(n, n);
+    Eigen::VectorXd g(n), h_forward(n), h_backward(n);
+    for (Eigen::Index first = next_block.fetch_add(kBlock); first < nodes; first = next_block.fetch_add(kBlock)) {
+      for (Eigen::Index i = first; i < std::min(first + kBlock, nodes); ++i) {
+        path.evaluate(spacing_ * static_cast<double>(i), p);
+        // h_forward = C(f, f') f' + D f' + g, h_backward = C(f, f') f' - D f' + g.
+        model.mass_and_bias_both_ways(p.f, p.df, M, g, h_forward, h_backward);
+        a.col(i).noalias() = M * p.df;
+        b.col(i).noalias() = M * p.ddf;
+        b.col(i) = b.col(i) + (h_forward + h_backward) / 2 - g;
+        d.col(i) = (h_forward - h_backward) / 2;
+        c.col(i) = g;
+        f_.col(i) = p.f;
+        df_.col(i) = p.df;
+        ddf_.col(i) = p.ddf;
+        dddf_.col(i) = p.dddf;
+      }
+    }
+  };
+  {
+    std::vector<std::jthread> helpers;
+    for (DynamicsModel* model : models.subspan(1)) helpers.emplace_back(tabulate, std::ref(*model));
+    tabulate(*models.front());
+  }  // (the helpers joined)
   nodes_.resize(8 * n, nodes);
   Eigen::Index block = 0;
   for (const Eigen::MatrixXd* values : {&a, &b, &d, &c}) {
@@ -55,6 +82,13 @@ PathDynamicsTable::PathDynamicsTable(const path::Path& path, DynamicsModel& mode
     nodes_.middleRows(block + n, n) = node_slopes(*values, spacing_);
     block += 2 * n;
   }
+}
+
+void PathDynamicsTable::point_at_node(int i, path::PathPoint& out) const {
+  out.f = f_.col(i);
+  out.df = df_.col(i);
+  out.ddf = ddf_.col(i);
+  out.dddf = dddf_.col(i);
 }
 
 void PathDynamicsTable::at_node(int i, PathTorque& out) const {

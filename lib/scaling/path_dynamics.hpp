@@ -15,6 +15,8 @@
 // is affine in u''' with coefficient a: exact bounds on u''' without finite differences of
 // estimates. Units: a [N m s^2 per u], b [N m s^2 per u^2], d [N m s per u], c [N m].
 
+#include <span>
+
 #include <Eigen/Core>
 
 #include "path/path.hpp"
@@ -44,6 +46,10 @@ class PathDynamicsTable {
   // Throws std::invalid_argument unless intervals >= 2 and the model and path agree on the
   // joint count.
   PathDynamicsTable(const path::Path& path, DynamicsModel& model, int intervals);
+  // The same on one thread per model (the first on the calling one; each model a copy of its own
+  // of the same one), each taking the next block of nodes when it is free: the nodes are
+  // independent, so the table is the one model's, bit for bit (docs/tss.md#start-up-cost).
+  PathDynamicsTable(const path::Path& path, std::span<DynamicsModel* const> models, int intervals);
 
   Eigen::Index dof() const { return df_.rows(); }
   int intervals() const { return static_cast<int>(df_.cols()) - 1; }
@@ -58,6 +64,8 @@ class PathDynamicsTable {
   // evaluating the path again).
   Eigen::MatrixXd::ConstColXpr df_at_node(int i) const { return df_.col(i); }
   Eigen::MatrixXd::ConstColXpr ddf_at_node(int i) const { return ddf_.col(i); }
+  // The path at node i, as evaluated there (the ceiling of the profile reads it).
+  void point_at_node(int i, path::PathPoint& out) const;
   // The joints' Coulomb friction (DynamicsModel::joint_friction; a function of the joint
   // velocity, not tabulated), or null.
   const CoulombFriction* friction() const { return friction_.torque.size() > 0 ? &friction_ : nullptr; }
@@ -69,7 +77,7 @@ class PathDynamicsTable {
   // rows each, in the order value a, slope a, value b, ...: an evaluation reads two contiguous
   // columns.
   Eigen::MatrixXd nodes_;
-  Eigen::MatrixXd df_, ddf_;  // dof x (intervals + 1): f' and f'' at the nodes
+  Eigen::MatrixXd f_, df_, ddf_, dddf_;  // dof x (intervals + 1): the path at the nodes
 };
 
 }  // namespace tss::scaling

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "filter/stopping.hpp"
 
@@ -84,11 +85,18 @@ double catch_up_time(double gap, double closing, double ddu_d, double decel) {
 ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> path, DynamicsModel& dynamics,
                                            LimitSchedule limits, FeedbackReserve reserve, double sample_time,
                                            const ScalingSettings& settings)
+    : ProfileScalingSystem(path, PathDynamicsTable(*path, dynamics, settings.profile_intervals), dynamics,
+                           std::move(limits), std::move(reserve), sample_time, settings) {}
+
+ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> path, PathDynamicsTable table,
+                                           const DynamicsModel& dynamics, LimitSchedule limits,
+                                           FeedbackReserve reserve, double sample_time,
+                                           const ScalingSettings& settings)
     : path_(std::move(path)),
       limits_(std::move(limits)),
       reserve_(std::move(reserve)),
       settings_(settings),
-      table_(*path_, dynamics, settings.profile_intervals),
+      table_(std::move(table)),
       filter_(sample_time, filter::State{0, 0, 0}),
       estimator_(path_->dof(), settings.bounds),
       state_sample_(path_->dof()),
@@ -127,7 +135,7 @@ ProfileScalingSystem::ProfileScalingSystem(std::shared_ptr<const path::Path> pat
   trusted_window_.push(Eigen::VectorXd::Zero(n));  // the disturbance at the start
   anticipated_low_.setZero(n);
   anticipated_high_.setZero(n);
-  adopt_limits(limits_.at(0.0));
+  adopt_limits(limits_.at(0.0), Planning::before_loop);
 }
 
 void ProfileScalingSystem::narrow_torque_limits(const Eigen::VectorXd& low, const Eigen::VectorXd& high,
@@ -161,7 +169,7 @@ bool ProfileScalingSystem::inside_before_disturbance(const filter::State& now) {
   return false;
 }
 
-void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
+void ProfileScalingSystem::adopt_limits(const JointLimits& limits, Planning planning) {
   limits_in_force_ = &limits;
   effective_ = limits;
   ++effective_version_;
@@ -172,10 +180,10 @@ void ProfileScalingSystem::adopt_limits(const JointLimits& limits) {
     effective_.torque_rate_min[i] = limits.torque_rate_min[i] + rate_reserve;
     effective_.torque_rate_max[i] = limits.torque_rate_max[i] - rate_reserve;
   }
-  plan();
+  plan(planning);
 }
 
-void ProfileScalingSystem::plan() {
+void ProfileScalingSystem::plan(Planning planning) {
   planned_disturbance_ = held_disturbance_;
   planned_ = effective_;
   anticipated_ = effective_;
@@ -190,16 +198,29 @@ void ProfileScalingSystem::plan() {
   // admits (ceiling_at): where the jerk and torque-rate limits leave no room at speed, the profile
   // stays below it.
   ceiling_.resize(static_cast<std::size_t>(table_.intervals()) + 1);
+  // Before the loop, the profile's velocity tops (a path evaluation or two a node) on a second
+  // thread meanwhile (docs/tss.md#start-up-cost).
+  std::vector<double> velocity_tops;
+  std::jthread tops_maker;
+  if (planning == Planning::before_loop) {
+    tops_maker = std::jthread([&] { velocity_tops = SpeedProfile::velocity_tops(*path_, table_, planned_, first); });
+  }
   // Each node's ceiling starts from the one made there before (a re-made profile: the disturbance
   // moved a little), else from the neighbour's.
   double neighbour = 0;
   for (int i = first; i <= table_.intervals(); ++i) {
     double& ceiling = ceiling_[static_cast<std::size_t>(i)];
+    sample_node(i, elsewhere_sample_);
     neighbour = ceiling = ceiling_at(table_.node(i), ceiling > 0 ? ceiling : neighbour);
   }
   const BoundsOptions& b = settings_.bounds;
-  profile_.compute(*path_, table_, planned_, ceiling_, {settings_.profile_margin, b.max_speed, b.max_acceleration},
-                   first);
+  const ProfileOptions options{settings_.profile_margin, b.max_speed, b.max_acceleration};
+  if (planning == Planning::before_loop) {
+    tops_maker.join();
+    profile_.compute(table_, planned_, ceiling_, velocity_tops, options, first);
+  } else {
+    profile_.compute(*path_, table_, planned_, ceiling_, options, first);
+  }
   // The targets of the speed reference are made when first needed (target_x_at): the loop
   // reaches a node or two per period, so their cost is spread over the motion.
   target_x_.assign(static_cast<std::size_t>(table_.intervals()) + 1, kNotMade);
@@ -305,6 +326,15 @@ void ProfileScalingSystem::sample_at(double u, PathSample& into) {
     }
   }
   path_->evaluate(u, into.point);
+  table_.evaluate(u, into.torque);
+  into.u = u;
+}
+
+void ProfileScalingSystem::sample_node(int i, PathSample& into) {
+  const double u = table_.node(i);
+  if (same_u(into.u, u)) return;
+  // The path as the table evaluated it at the same u: the same bit for bit.
+  table_.point_at_node(i, into.point);
   table_.evaluate(u, into.torque);
   into.u = u;
 }

@@ -62,6 +62,11 @@ class ProfileScalingSystem final : public path::ParameterSource {
   // path and computes the speed profile for the limits at t = 0.
   ProfileScalingSystem(std::shared_ptr<const path::Path> path, DynamicsModel& dynamics, LimitSchedule limits,
                        FeedbackReserve reserve, double sample_time, const ScalingSettings& settings);
+  // The same with the table made already (on path, from dynamics' model, with
+  // settings.profile_intervals), e.g. on more threads than this one.
+  ProfileScalingSystem(std::shared_ptr<const path::Path> path, PathDynamicsTable table, const DynamicsModel& dynamics,
+                       LimitSchedule limits, FeedbackReserve reserve, double sample_time,
+                       const ScalingSettings& settings);
   // limits_in_force_ points into limits_: a copy or a move would leave it behind.
   ProfileScalingSystem(const ProfileScalingSystem&) = delete;
   ProfileScalingSystem& operator=(const ProfileScalingSystem&) = delete;
@@ -72,10 +77,13 @@ class ProfileScalingSystem final : public path::ParameterSource {
   const SpeedProfile& speed_profile() const { return profile_; }
 
  private:
+  // Before the loop (the constructor) the profile may be made on two threads; in a period, on
+  // this one alone.
+  enum class Planning { in_period, before_loop };
   // The limits less the reserve, and the profile for them.
-  void adopt_limits(const JointLimits& limits);
+  void adopt_limits(const JointLimits& limits, Planning planning = Planning::in_period);
   // The speed profile and the target speeds for effective_ (and the disturbance in it now).
-  void plan();
+  void plan(Planning planning = Planning::in_period);
   // narrowed's torque range: the limits in force less held_back on each side, shifted by the
   // given disturbance.
   // Whether the state would lie inside its intervals with a disturbance measured within the time
@@ -94,6 +102,8 @@ class ProfileScalingSystem final : public path::ParameterSource {
   };
   // Makes `into` hold the evaluations at u: swapped in from the sample that holds them, or made.
   void sample_at(double u, PathSample& into);
+  // The same at node i, the path read from the table.
+  void sample_node(int i, PathSample& into);
   // What the feedback adds to a torque: along the path ahead (steady), the joint friction as it
   // is at the joint velocity and no lag; or the friction as the feedback supplies it
   // (loop_friction_) at the current state, the next one (with the plant's lag, lag_feedback_), or

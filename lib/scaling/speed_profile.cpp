@@ -30,11 +30,78 @@ void narrow(double lo, double hi, double margin, double& out_lo, double& out_hi)
   out_hi = hi - m;
 }
 
+// The joint velocity limits' top of x at a node: at the node and half-way to each neighbour (x
+// is interpolated linearly between nodes, and a joint's f' peaking between two of them would
+// leave the interpolation above its limit there). Made for nodes in falling order, the point
+// half-way above node i is the one half-way below node i + 1, made the node before, where the two
+// u are the same bit for bit (below_u_ starts as NaN, whose bits no u has).
+class VelocityTop {
+ public:
+  VelocityTop(const path::Path& path, const PathDynamicsTable& table, const JointLimits& limits)
+      : path_(path), table_(table), limits_(limits), below_(path.dof()), above_(path.dof()) {}
+
+  double at(int i) {
+    const double h = table_.spacing();
+    const auto df_node = table_.df_at_node(i);
+    double top = std::numeric_limits<double>::infinity();
+    std::swap(above_, below_);
+    const double above_u = below_u_;
+    for (int side = -1; side <= 1; ++side) {
+      if (side != 0) {
+        const double u = std::clamp(table_.node(i) + side * h / 2, 0.0, path_.length());
+        if (side < 0) {
+          path_.evaluate(u, below_);
+          below_u_ = u;
+        } else if (std::bit_cast<std::uint64_t>(u) != std::bit_cast<std::uint64_t>(above_u)) {
+          path_.evaluate(u, above_);
+        }
+      }
+      const path::PathPoint& between = side < 0 ? below_ : above_;
+      for (Eigen::Index j = 0; j < df_node.size(); ++j) {
+        const double df = side == 0 ? df_node[j] : between.df[j];
+        const double v = df > 0 ? limits_.velocity_max[j] : limits_.velocity_min[j];
+        if (df != 0) top = std::min(top, (v / df) * (v / df));
+      }
+    }
+    return top;
+  }
+
+ private:
+  const path::Path& path_;
+  const PathDynamicsTable& table_;
+  const JointLimits& limits_;
+  path::PathPoint below_, above_;
+  double below_u_ = std::numeric_limits<double>::quiet_NaN();
+};
+
 }  // namespace
+
+std::vector<double> SpeedProfile::velocity_tops(const path::Path& path, const PathDynamicsTable& table,
+                                                const JointLimits& limits, int first_node) {
+  std::vector<double> tops(static_cast<std::size_t>(table.intervals()), 0.0);
+  VelocityTop top(path, table, limits);
+  for (int i = table.intervals() - 1; i >= first_node; --i) tops[static_cast<std::size_t>(i)] = top.at(i);
+  return tops;
+}
 
 void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& table, const JointLimits& limits,
                            const std::vector<double>& speed_ceiling, const ProfileOptions& options,
                            int first_node) {
+  VelocityTop top(path, table, limits);
+  pass(table, limits, speed_ceiling, options, first_node, [&](int i) { return top.at(i); });
+}
+
+void SpeedProfile::compute(const PathDynamicsTable& table, const JointLimits& limits,
+                           const std::vector<double>& speed_ceiling, const std::vector<double>& velocity_tops,
+                           const ProfileOptions& options, int first_node) {
+  pass(table, limits, speed_ceiling, options, first_node,
+       [&](int i) { return velocity_tops[static_cast<std::size_t>(i)]; });
+}
+
+template <class VelocityTopAt>
+void SpeedProfile::pass(const PathDynamicsTable& table, const JointLimits& limits,
+                        const std::vector<double>& speed_ceiling, const ProfileOptions& options, int first_node,
+                        VelocityTopAt&& velocity_top_at) {
   const Eigen::Index n = table.dof();
   const int last = table.intervals();
   const double h = table.spacing();
@@ -43,11 +110,6 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
   xbar_.back() = 0;
   infeasible_nodes_ = 0;
   std::vector<JointRow> rows(static_cast<std::size_t>(n));
-  // The path half-way below and above the node; the point half-way above node i is the one
-  // half-way below node i + 1, made the node before, where the two u are the same bit for bit
-  // (below_u starts as NaN, whose bits no u has).
-  path::PathPoint below(n), above(n);
-  double below_u = std::numeric_limits<double>::quiet_NaN();
   PathTorque t(n);
   const CoulombFriction* friction_model = table.friction();
 
@@ -56,34 +118,13 @@ void SpeedProfile::compute(const path::Path& path, const PathDynamicsTable& tabl
     const auto ddf_node = table.ddf_at_node(i);
     table.at_node(i, t);
     const double ceiling = std::min(options.max_speed, speed_ceiling[static_cast<std::size_t>(i)]);
-    double x_top = ceiling * ceiling;
+    // (The least of squares >= 0, the same whichever comes first.)
+    const double x_top = std::min(ceiling * ceiling, velocity_top_at(i));
     for (Eigen::Index j = 0; j < n; ++j) {
       JointRow& r = rows[static_cast<std::size_t>(j)];
       r = {df_node[j], ddf_node[j], 0, 0, t.a[j], t.b[j], t.d[j], t.c[j], 0, 0};
       narrow(limits.acceleration_min[j], limits.acceleration_max[j], options.margin, r.acc_lo, r.acc_hi);
       narrow(limits.torque_min[j], limits.torque_max[j], options.margin, r.tau_lo, r.tau_hi);
-    }
-    // The joint velocity limits at the node and half-way to each neighbour: x is interpolated
-    // linearly between nodes, and a joint's f' peaking between two of them would leave the
-    // interpolation above its limit there.
-    std::swap(above, below);
-    const double above_u = below_u;
-    for (int side = -1; side <= 1; ++side) {
-      if (side != 0) {
-        const double u = std::clamp(table.node(i) + side * h / 2, 0.0, path.length());
-        if (side < 0) {
-          path.evaluate(u, below);
-          below_u = u;
-        } else if (std::bit_cast<std::uint64_t>(u) != std::bit_cast<std::uint64_t>(above_u)) {
-          path.evaluate(u, above);
-        }
-      }
-      const path::PathPoint& between = side < 0 ? below : above;
-      for (Eigen::Index j = 0; j < n; ++j) {
-        const double df = side == 0 ? df_node[j] : between.df[j];
-        const double v = df > 0 ? limits.velocity_max[j] : limits.velocity_min[j];
-        if (df != 0) x_top = std::min(x_top, (v / df) * (v / df));
-      }
     }
     const double next = xbar_[static_cast<std::size_t>(i) + 1];
     const auto feasible = [&](double x) {

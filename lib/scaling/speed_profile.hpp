@@ -41,6 +41,14 @@ class SpeedProfile {
   // torque-rate limits leave no room at speed. Allocates (once per call).
   void compute(const path::Path& path, const PathDynamicsTable& table, const JointLimits& limits,
                const std::vector<double>& speed_ceiling, const ProfileOptions& options, int first_node = 0);
+  // The same with the joint velocity limits' top of x at the nodes made already (velocity_tops,
+  // for the same limits and nodes), e.g. on another thread meanwhile the ceiling is made.
+  void compute(const PathDynamicsTable& table, const JointLimits& limits, const std::vector<double>& speed_ceiling,
+               const std::vector<double>& velocity_tops, const ProfileOptions& options, int first_node = 0);
+  // The top of x that the joint velocity limits leave at nodes first_node .. N - 1, at each node and
+  // half-way to its neighbours (the path evaluated there). Allocates.
+  static std::vector<double> velocity_tops(const path::Path& path, const PathDynamicsTable& table,
+                                           const JointLimits& limits, int first_node = 0);
 
   // sqrt(xbar) at u, linear in x between nodes [u/s]; 0 past the end.
   double max_speed(double u) const;
@@ -50,6 +58,11 @@ class SpeedProfile {
   double spacing() const { return spacing_; }
 
  private:
+  // The backward pass, with velocity_top_at(i) the velocity limits' top of x at node i.
+  template <class VelocityTopAt>
+  void pass(const PathDynamicsTable& table, const JointLimits& limits, const std::vector<double>& speed_ceiling,
+            const ProfileOptions& options, int first_node, VelocityTopAt&& velocity_top_at);
+
   std::vector<double> xbar_;
   double spacing_ = 1;
   int infeasible_nodes_ = 0;

@@ -1,7 +1,9 @@
 #include "simulation/trajectory_scaling.hpp"
 
+#include <array>
+#include <functional>
+#include <future>
 #include <utility>
-#include <vector>
 
 #include "io/input_error.hpp"
 #include "scaling/trajectory_scaling_system.hpp"
@@ -9,13 +11,35 @@
 
 namespace tss::simulation {
 
+namespace {
+
+// What the TSS holds back for the feedback, on a model of its own (the same values as on any copy
+// of the controller's: docs/tss.md#start-up-cost).
+scaling::FeedbackReserve reserve_of(const scenario::ManipulatorScenario& s, const FeedbackShare& share) {
+  ControllerDynamics own(*s.model, s.controller);
+  return feedback_reserve(*s.path, own, share);
+}
+
+// The profile TSS with the reserve made on a second thread (`reserve`, e.g. after measuring the
+// share there) meanwhile the table along the path is made on both cores: the controller's model
+// here and a copy of its own on a third thread, each taking the next block of nodes when it is
+// free (docs/tss.md#start-up-cost).
+std::unique_ptr<scaling::ProfileScalingSystem> profile_scaling(
+    const scenario::ManipulatorScenario& s, const std::function<scaling::FeedbackReserve()>& reserve) {
+  std::future<scaling::FeedbackReserve> held_back = std::async(std::launch::async, reserve);
+  ControllerDynamics dynamics(*s.model, s.controller), second(*s.model, s.controller);
+  const std::array<scaling::DynamicsModel*, 2> models{&dynamics, &second};
+  scaling::PathDynamicsTable table(*s.path, models, s.scaling_settings.profile_intervals);
+  // The TSS's own copy of the schedule, checked when the scenario was read.
+  return std::make_unique<scaling::ProfileScalingSystem>(s.path, std::move(table), dynamics, s.limits,
+                                                         held_back.get(), s.header.sample_time, s.scaling_settings);
+}
+
+}  // namespace
+
 std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& s,
                                                                     const FeedbackShare& share) {
-  simulation::ControllerDynamics dynamics(*s.model, s.controller);
-  scaling::FeedbackReserve reserve = feedback_reserve(*s.path, dynamics, share);
-  // The TSS's own copy of the schedule, checked when the scenario was read.
-  return std::make_unique<scaling::ProfileScalingSystem>(s.path, dynamics, s.limits, std::move(reserve),
-                                                         s.header.sample_time, s.scaling_settings);
+  return profile_scaling(s, [&] { return reserve_of(s, share); });
 }
 
 namespace {
@@ -32,9 +56,10 @@ std::unique_ptr<path::ParameterSource> make_reactive_scaling(const scenario::Man
 }  // namespace
 
 std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& s) {
-  // The reactive method does not use the share: it is measured for the profile method only.
+  // The reactive method does not use the share: it is measured for the profile method only (its
+  // own model and filters, so on the reserve's thread).
   if (s.scaling_settings.method == scaling::ScalingMethod::profile) {
-    return make_profile_scaling(s, measure_feedback_share(s));
+    return profile_scaling(s, [&] { return reserve_of(s, measure_feedback_share(s)); });
   }
   return make_reactive_scaling(s);
 }

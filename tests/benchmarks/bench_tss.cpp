@@ -5,6 +5,7 @@
 // desired motion at u_d.
 
 #include <algorithm>
+#include <array>
 #include <memory>
 
 #include <benchmark/benchmark.h>
@@ -92,7 +93,8 @@ void timer_pause_resume(benchmark::State& state) {
 
 // Start-up work of a TSS (for the profile method: the feedback share measured over 2000
 // periods, the model tabulated along the path, the speed profile; docs/tss.md#start-up-cost), with
-// the scenario's profile_intervals or the given number.
+// the scenario's profile_intervals or the given number. Real time: the profile method's start-up
+// runs on more threads than this one.
 void tss_start(benchmark::State& state, const char* scenario_name, tss::scaling::ScalingMethod method,
                int intervals = 0) {
   const std::filesystem::path file =
@@ -107,9 +109,10 @@ void tss_start(benchmark::State& state, const char* scenario_name, tss::scaling:
 
 // The parts of tss_start (docs/tss.md#start-up-cost), each timed alone on the scenario with
 // profile_intervals set to `intervals` (its own 1000, or the TSS issue's 4000-point path):
-// the feedback share, the controller's model copy the TSS owns, the table along the path, and
-// the whole ProfileScalingSystem (table, ceiling, speed profile), whose excess over the table is
-// the profile's cost.
+// the feedback share, the controller's model copy the TSS owns, the table along the path (on two
+// threads, each with a model copy of its own, as the start-up makes it), and the whole
+// ProfileScalingSystem (that table, ceiling, speed profile), whose excess over the table is the
+// profile's cost.
 enum class StartPart { feedback_share, controller_model, path_dynamics, profile_system };
 
 void tss_start_part(benchmark::State& state, const char* scenario_name, int intervals, StartPart part) {
@@ -118,7 +121,8 @@ void tss_start_part(benchmark::State& state, const char* scenario_name, int inte
   auto s = tss::scenario::read_manipulator_scenario(tss::scenario::load_yaml_file(file), file);
   s.scaling_settings.method = tss::scaling::ScalingMethod::profile;
   s.scaling_settings.profile_intervals = intervals;
-  tss::simulation::ControllerDynamics dynamics(*s.model, s.controller);
+  tss::simulation::ControllerDynamics dynamics(*s.model, s.controller), second(*s.model, s.controller);
+  const std::array<tss::scaling::DynamicsModel*, 2> models{&dynamics, &second};
   const tss::scaling::FeedbackReserve reserve =
       tss::simulation::feedback_reserve(*s.path, dynamics, tss::simulation::measure_feedback_share(s));
   for (auto _ : state) {
@@ -130,11 +134,12 @@ void tss_start_part(benchmark::State& state, const char* scenario_name, int inte
         benchmark::DoNotOptimize(tss::simulation::ControllerDynamics(*s.model, s.controller));
         break;
       case StartPart::path_dynamics:
-        benchmark::DoNotOptimize(tss::scaling::PathDynamicsTable(*s.path, dynamics, intervals));
+        benchmark::DoNotOptimize(tss::scaling::PathDynamicsTable(*s.path, models, intervals));
         break;
       case StartPart::profile_system:
         benchmark::DoNotOptimize(tss::scaling::ProfileScalingSystem(
-            s.path, dynamics, s.limits, reserve, s.header.sample_time, s.scaling_settings));
+            s.path, tss::scaling::PathDynamicsTable(*s.path, models, intervals), dynamics, s.limits, reserve,
+            s.header.sample_time, s.scaling_settings));
         break;
     }
   }
@@ -143,24 +148,31 @@ void tss_start_part(benchmark::State& state, const char* scenario_name, int inte
 
 using tss::scaling::ScalingMethod;
 BENCHMARK_CAPTURE(tss_start, puma560_profile, "puma560-cyclic-scaled", ScalingMethod::profile)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(tss_start, iiwa7_profile, "iiwa7-cyclic-scaled", ScalingMethod::profile)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(tss_start, iiwa7_profile_4000, "iiwa7-cyclic-scaled", ScalingMethod::profile, 4000)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 #define TSS_START_PARTS(arm, scenario, intervals)                                                                  \
   BENCHMARK_CAPTURE(tss_start_part, arm##_##intervals##_feedback_share, scenario, intervals,                     \
                     StartPart::feedback_share)                                                                     \
-      ->Unit(benchmark::kMillisecond);                                                                             \
+      ->Unit(benchmark::kMillisecond)                                                                              \
+      ->UseRealTime();                                                                                             \
   BENCHMARK_CAPTURE(tss_start_part, arm##_##intervals##_controller_model, scenario, intervals,                   \
                     StartPart::controller_model)                                                                   \
-      ->Unit(benchmark::kMillisecond);                                                                             \
+      ->Unit(benchmark::kMillisecond)                                                                              \
+      ->UseRealTime();                                                                                             \
   BENCHMARK_CAPTURE(tss_start_part, arm##_##intervals##_path_dynamics, scenario, intervals,                      \
                     StartPart::path_dynamics)                                                                      \
-      ->Unit(benchmark::kMillisecond);                                                                             \
+      ->Unit(benchmark::kMillisecond)                                                                              \
+      ->UseRealTime();                                                                                             \
   BENCHMARK_CAPTURE(tss_start_part, arm##_##intervals##_profile_system, scenario, intervals,                     \
                     StartPart::profile_system)                                                                     \
-      ->Unit(benchmark::kMillisecond)
+      ->Unit(benchmark::kMillisecond)                                                                              \
+      ->UseRealTime()
 TSS_START_PARTS(puma560, "puma560-cyclic-scaled", 1000);
 TSS_START_PARTS(iiwa7, "iiwa7-cyclic-scaled", 1000);
 TSS_START_PARTS(iiwa7, "iiwa7-cyclic-scaled", 4000);
