@@ -69,10 +69,9 @@ TEST(PathDynamicsTable, LeanEvaluationGivesThePlainEvaluationsValues) {
   double worst = 0;
   long differing = 0, entries = 0;
   std::set<std::string> arms;
-  for (const auto& entry : std::filesystem::directory_iterator(testing::source_dir() / "scenarios/manipulator")) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() < 12 || name.substr(name.size() - 12) != "-scaled.yaml") continue;
-    const auto s = scenario::read_manipulator_scenario(scenario::load_yaml_file(entry.path()), entry.path());
+  for (const std::filesystem::path& file : testing::scaled_scenario_files()) {
+    const auto s = scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
+    const std::string name = file.filename().string();
     arms.insert(name.substr(0, name.find('-')));
     const Eigen::Index n = s.dof();
     const int intervals = s.scaling_settings.profile_intervals;
@@ -118,10 +117,8 @@ bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 
 TEST(PathDynamicsTable, TwoThreadsGiveTheOneThreadTable) {
   long differing = 0, tables = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(testing::source_dir() / "scenarios/manipulator")) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() < 12 || name.substr(name.size() - 12) != "-scaled.yaml") continue;
-    const auto s = scenario::read_manipulator_scenario(scenario::load_yaml_file(entry.path()), entry.path());
+  for (const std::filesystem::path& file : testing::scaled_scenario_files()) {
+    const auto s = scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
     const Eigen::Index n = s.dof();
     // The scenario's intervals and the TSS issue's 4000 (blocks of nodes left over at the end).
     for (const int intervals : {s.scaling_settings.profile_intervals, 4000}) {
@@ -157,10 +154,8 @@ TEST(PathDynamicsTable, TwoThreadsGiveTheOneThreadTable) {
 
 TEST(SpeedProfile, VelocityTopsMadeApartGiveTheSameProfile) {
   long differing = 0, profiles = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(testing::source_dir() / "scenarios/manipulator")) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() < 12 || name.substr(name.size() - 12) != "-scaled.yaml") continue;
-    const auto s = scenario::read_manipulator_scenario(scenario::load_yaml_file(entry.path()), entry.path());
+  for (const std::filesystem::path& file : testing::scaled_scenario_files()) {
+    const auto s = scenario::read_manipulator_scenario(scenario::load_yaml_file(file), file);
     simulation::ControllerDynamics model(*s.model, s.controller);
     const scaling::PathDynamicsTable table(*s.path, model, s.scaling_settings.profile_intervals);
     const scaling::JointLimits& limits = s.limits.at(0.0);
