@@ -667,10 +667,12 @@ void ProfileScalingSystem::arrive_or_hold(const path::ParameterState& desired, c
   // going back and forth by 7e-10. So does a step that lands within kArrivalGap of u_f, all but at
   // rest: a period earlier than settling there (docs/tss.md#online).
   const double length = path_->length(), T = filter_.sample_time();
-  const auto arrived = [&](const filter::State& s, double gap) {
-    return std::abs(length - s.x) <= gap * length && std::abs(s.dx) <= rest_speed() &&
+  // All but at rest within gap of u_f at x.
+  const auto at_rest_on = [&](const filter::State& s, double x, double gap) {
+    return std::abs(x - s.x) <= gap * length && std::abs(s.dx) <= rest_speed() &&
            std::abs(s.ddx) <= 0.5 * jerk_bound(bounds) * T;
   };
+  const auto arrived = [&](const filter::State& s, double gap) { return at_rest_on(s, length, gap); };
   if (desired.du == 0 && desired.u >= (1 - kAimGap) * length &&
       (arrived(now, kAimGap) ||
        (arrived(chosen_filter.state(), kArrivalGap) && std::abs(now.ddx) <= jerk_bound(bounds) * T))) {
@@ -682,6 +684,13 @@ void ProfileScalingSystem::arrive_or_hold(const path::ParameterState& desired, c
     // the period (u back by 7e-8 on a random PUMA 560 spline).
     chosen_filter.reset({now.x, 0.0, 0.0});
     sample = {now, -now.ddx / T};
+  } else if (target_speed_ == 0 && at_rest_on(now, now.x, kArrivalGap) &&
+             at_rest_on(chosen_filter.state(), now.x, kArrivalGap)) {
+    // Held where the target is rest (short of a point the path cannot be held past, say): the
+    // filter's landing on rest there cycled over two periods, u'' +- 5.5e-10 u/s^2 (a random iiwa 7
+    // spline, 1036 jerk sign changes per second of motion).
+    chosen_filter.reset({now.x, 0.0, 0.0});
+    sample = {chosen_filter.state(), -now.ddx / T};
   }
 }
 
@@ -782,6 +791,9 @@ path::SourceOutput ProfileScalingSystem::next(const path::SourceInput& input) {
   constexpr BoundsStatus kInfeasible = BoundsStatus::acceleration_infeasible | BoundsStatus::jerk_infeasible;
   const bool was_infeasible = has(status_, kInfeasible);
   filter::Bounds bounds = bounds_now(now);
+  // (bounds_now's other evaluations may have taken the state's sample for one at the same u, a
+  // node at rest: at rest on u = 0 and on u_f the state's a and f' below were another u's.)
+  sample_at(std::clamp(now.x, 0.0, path_->length()), state_sample_);
   lag_a_ = state_sample_.torque.a;  // (a copy: the samples swap their contents)
   if (loop_friction_.active()) {
     const CoulombFriction& friction = *table_.friction();
