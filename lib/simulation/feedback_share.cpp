@@ -7,6 +7,7 @@
 #include "estimation/joint_state_estimator.hpp"
 #include "io/number_text.hpp"
 #include "sensor/position_sensor.hpp"
+#include "simulation/controller_dynamics.hpp"
 
 namespace tss::simulation {
 
@@ -163,6 +164,11 @@ std::vector<std::string> feedback_share_notes(const scenario::ManipulatorScenari
     }
   }
   return notes;
+}
+
+scaling::FeedbackReserve feedback_reserve(const scenario::ManipulatorScenario& s, const FeedbackShare& share) {
+  ControllerDynamics own(*s.model, s.controller);
+  return feedback_reserve(*s.path, own, share);
 }
 
 }  // namespace tss::simulation

@@ -46,6 +46,9 @@ sensor::SensorSettings feedback_share_sensor(const scenario::ManipulatorScenario
 // `model`, the controller's; docs/tss.md#feedback-reserve).
 scaling::FeedbackReserve feedback_reserve(const path::Path& path, scaling::DynamicsModel& model,
                                           const FeedbackShare& share);
+// The same on the scenario's path with a copy of its controller's model of its own (so on any
+// thread beside the others' copies).
+scaling::FeedbackReserve feedback_reserve(const scenario::ManipulatorScenario& s, const FeedbackShare& share);
 
 // One line per joint where that share alone already exceeds a limit in force at t = 0 (half the
 // torque range, or the smaller torque-rate bound): no TSS can hold that limit with this noise and

@@ -9,7 +9,6 @@
 #include "io/json.hpp"
 #include "io/trace_columns.hpp"
 #include "simulation/closed_loop.hpp"
-#include "simulation/controller_dynamics.hpp"
 #include "simulation/holding_torque.hpp"
 
 namespace tss::simulation {
@@ -86,11 +85,8 @@ ManipulatorRunResult run_manipulator(const scenario::ManipulatorScenario& scenar
   if (!scenario.model_note.empty()) summary.notes.push_back(scenario.model_note);
   for (std::string& note : feedback_share_notes(scenario, share)) summary.notes.push_back(std::move(note));
   // The reserve is held back only by a scaled run; the time law alone holds nothing back.
-  Eigen::VectorXd reserve = Eigen::VectorXd::Zero(n);
-  if (scenario.scaling) {
-    ControllerDynamics model(*scenario.model, scenario.controller);
-    reserve = feedback_reserve(*scenario.path, model, share).torque;
-  }
+  const Eigen::VectorXd reserve =
+      scenario.scaling ? feedback_reserve(scenario, share).torque : Eigen::VectorXd::Zero(n);
   for (std::string& note : holding_torque_notes(scenario, reserve)) summary.notes.push_back(std::move(note));
 
   ClosedLoop loop(scenario, std::move(source));

@@ -13,13 +13,6 @@ namespace tss::simulation {
 
 namespace {
 
-// What the TSS holds back for the feedback, on a model of its own (the same values as on any copy
-// of the controller's: docs/tss.md#start-up-cost).
-scaling::FeedbackReserve reserve_of(const scenario::ManipulatorScenario& s, const FeedbackShare& share) {
-  ControllerDynamics own(*s.model, s.controller);
-  return feedback_reserve(*s.path, own, share);
-}
-
 // The profile TSS with the reserve made on a second thread (`reserve`, e.g. after measuring the
 // share there) meanwhile the table along the path is made on both cores: the controller's model
 // here and a copy of its own on a third thread, each taking the next block of nodes when it is
@@ -35,15 +28,6 @@ std::unique_ptr<scaling::ProfileScalingSystem> profile_scaling(
                                                          held_back.get(), s.header.sample_time, s.scaling_settings);
 }
 
-}  // namespace
-
-std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& s,
-                                                                    const FeedbackShare& share) {
-  return profile_scaling(s, [&] { return reserve_of(s, share); });
-}
-
-namespace {
-
 std::unique_ptr<path::ParameterSource> make_reactive_scaling(const scenario::ManipulatorScenario& s) {
   const Eigen::Index n = s.dof();
   return std::make_unique<scaling::TrajectoryScalingSystem>(
@@ -55,11 +39,16 @@ std::unique_ptr<path::ParameterSource> make_reactive_scaling(const scenario::Man
 
 }  // namespace
 
+std::unique_ptr<scaling::ProfileScalingSystem> make_profile_scaling(const scenario::ManipulatorScenario& s,
+                                                                    const FeedbackShare& share) {
+  return profile_scaling(s, [&] { return feedback_reserve(s, share); });
+}
+
 std::unique_ptr<path::ParameterSource> make_trajectory_scaling(const scenario::ManipulatorScenario& s) {
   // The reactive method does not use the share: it is measured for the profile method only (its
   // own model and filters, so on the reserve's thread).
   if (s.scaling_settings.method == scaling::ScalingMethod::profile) {
-    return profile_scaling(s, [&] { return reserve_of(s, measure_feedback_share(s)); });
+    return profile_scaling(s, [&] { return feedback_reserve(s, measure_feedback_share(s)); });
   }
   return make_reactive_scaling(s);
 }
